@@ -1,0 +1,55 @@
+# reconplan default configuration: the built-in `town-small` scene, the paper's camera (Sony
+# NEX-7) and the paper's method (smith2018 heuristic, per-view downhill simplex, 2-opt tour).
+# Every value here is a default: a config may set only what it changes (`base: default.yaml` is
+# implied for files that do not name another base). `reconplan plugins NAME` lists a plugin's
+# parameters. Units are in parameter names where they are not obvious.
+seed: 1                       # every random choice derives from this
+output_dir: out/default       # relative to the working directory
+
+scene:
+  preset: town-small          # built-in procedural scene (reconplan scene --list); or set `mesh:`
+  seed: 1                     # seed of the procedural generator
+
+camera:
+  preset: sony-nex7           # sony-nex7 (the paper's), dji-phantom4pro; fields below override
+
+sampling:
+  density_per_m2: 25          # surface samples per m² of proxy (§4.3)
+
+engine:                       # settings every backend shares (§4.2-4.3)
+  h_max: 3                    # target reconstructability
+  lambda: 1                   # extra cost of an unseen sample
+  fov_margin_deg: 1           # FOV reduction during planning
+  min_pitch_deg: -90          # gimbal range searched for orientations
+  max_pitch_deg: 0
+  histogram_subdivisions: 3   # icosahedron subdivisions of the spherical histograms
+  orientation_resolution_deg: 2.5
+
+heuristic:
+  plugin: smith2018
+  max_distance_m: 50          # d_max; 0 derives it from target_gsd_m and the camera
+
+backend:
+  plugin: cpu
+
+airspace:
+  min_distance_m: 2.5         # minimum distance to any surface of the proxy
+  ceiling_above_ground_m: 120 # common legal limit
+  floor_above_ground_m: 2.5
+  bounds_margin_m: 10         # how far the airspace extends beyond the scene's footprint
+
+initial_views:
+  pattern: nadir_grid         # nadir_grid, oblique_grid, uniform
+  count: 0                    # 0: from the nadir grid of altitude and overlaps
+  altitude_m: 25              # above ground
+  forward_overlap: 0.8
+  side_overlap: 0.8
+
+optimizer:
+  plugin: simplex
+
+tour:
+  plugin: two_opt
+
+plugins:
+  paths: []                   # searched before RECONPLAN_PLUGIN_PATH and the install tree

@@ -1,0 +1,25 @@
+#pragma once
+// The objective of Eq. 7, per sample. Read literally, Eq. 7 charges an unseen sample λ and a
+// sample seen once (h = 0) h_max², so a first observation would *raise* O and the λ term would
+// discourage exploration, the opposite of its stated purpose. We therefore sum the clamped
+// deficit over all samples (an unseen sample has h = 0) and add λ for each unseen one:
+//   O = λ·|U| + Σ_{s∈S} max(h_max − h(s), 0)²
+// Every first observation lowers O by λ; for samples in S \ U this equals Eq. 7. The original
+// research code behaves the same way (it charges an unseen sample (h_max + 1)²). See
+// docs/algorithms.md.
+#include "reconplan/engine/host_device.h"
+
+namespace reconplan {
+
+struct ObjectiveParams {
+  float h_max = 3.0f;    ///< target reconstructability
+  float lambda = 1.0f;   ///< extra cost of an unseen sample
+};
+
+/// Cost of one sample with reconstructability h, observed by `num_observations` views.
+RECONPLAN_HD float sample_cost(float h, unsigned num_observations, ObjectiveParams p) {
+  const float deficit = h < p.h_max ? p.h_max - h : 0.0f;
+  return deficit * deficit + (num_observations == 0 ? p.lambda : 0.0f);
+}
+
+}  // namespace reconplan

@@ -1,0 +1,74 @@
+#pragma once
+// Observation rays (paper §4.3): for each sample, the list of views that see it, each stored as
+// the direction towards the camera in the sample's local frame (z = surface normal) and the
+// distance. Because a sample only counts as observed from the side its normal faces, the local z
+// component is positive and need not be stored: 16 bytes per ray.
+#include <cmath>
+#include <cstdint>
+
+#include "reconplan/engine/host_device.h"
+
+namespace reconplan {
+
+struct ObservationRay {
+  float dir_x;          ///< local-frame unit direction sample → camera, x component
+  float dir_y;          ///< y component; z = sqrt(1 - x² - y²) = cos(observation angle)
+  float distance_m;     ///< sample → camera centre
+  std::uint32_t view;   ///< id of the observing view
+
+  RECONPLAN_HD float dir_z() const {
+    const float zz = 1.0f - dir_x * dir_x - dir_y * dir_y;
+    return zz > 0.0f ? sqrtf(zz) : 0.0f;
+  }
+};
+static_assert(sizeof(ObservationRay) == 16, "observation rays must stay 16 bytes");
+
+/// Per-sample observation lists in one array: sample s owns rays[offset[s] .. offset[s]+count[s]).
+/// Backends may leave slack between lists (offset[s+1] - offset[s] >= count[s]) so that rays can be
+/// added in place. The same layout is used in host and device memory.
+struct ObservationListsView {
+  const ObservationRay* rays = nullptr;
+  const std::uint32_t* offset = nullptr;
+  const std::uint32_t* count = nullptr;
+  std::uint32_t num_samples = 0;
+};
+
+/// One question to a heuristic: how much would h(sample) grow if `ray` were added to its list?
+/// Rays of the list with the same view id as `ray` are skipped (a view never pairs with itself).
+struct RayGainQuery {
+  std::uint32_t sample;
+  ObservationRay ray;
+};
+
+/// Local orthonormal frame of a sample normal n: the local x axis is a deterministic function of n
+/// so that every backend builds identical frames.
+RECONPLAN_HD void local_frame(float nx, float ny, float nz, float* tx, float* bx) {
+  // tangent t = normalize(cross(a, n)) with a the world axis least aligned with n; b = cross(n, t)
+  float ax = 0.f, ay = 0.f, az = 0.f;
+  const float fx = fabsf(nx), fy = fabsf(ny), fz = fabsf(nz);
+  if (fx <= fy && fx <= fz) ax = 1.f; else if (fy <= fz) ay = 1.f; else az = 1.f;
+  float t0 = ay * nz - az * ny, t1 = az * nx - ax * nz, t2 = ax * ny - ay * nx;
+  const float inv = 1.0f / sqrtf(t0 * t0 + t1 * t1 + t2 * t2);
+  t0 *= inv; t1 *= inv; t2 *= inv;
+  tx[0] = t0; tx[1] = t1; tx[2] = t2;
+  bx[0] = ny * t2 - nz * t1; bx[1] = nz * t0 - nx * t2; bx[2] = nx * t1 - ny * t0;
+}
+
+/// The observation ray of a sample (position p, unit normal n) seen from camera centre c.
+RECONPLAN_HD ObservationRay make_observation_ray(const float p[3], const float n[3], const float c[3],
+                                                 std::uint32_t view) {
+  float d0 = c[0] - p[0], d1 = c[1] - p[1], d2 = c[2] - p[2];
+  const float dist = sqrtf(d0 * d0 + d1 * d1 + d2 * d2);
+  const float inv = dist > 0.f ? 1.0f / dist : 0.f;
+  d0 *= inv; d1 *= inv; d2 *= inv;
+  float t[3], b[3];
+  local_frame(n[0], n[1], n[2], t, b);
+  ObservationRay r;
+  r.dir_x = d0 * t[0] + d1 * t[1] + d2 * t[2];
+  r.dir_y = d0 * b[0] + d1 * b[1] + d2 * b[2];
+  r.distance_m = dist;
+  r.view = view;
+  return r;
+}
+
+}  // namespace reconplan

@@ -1,0 +1,26 @@
+#include "reconplan/pipeline/stage_timer.h"
+
+#include <spdlog/spdlog.h>
+
+namespace reconplan {
+
+void StageTimer::run(const std::string& name, const std::function<nlohmann::json()>& body) {
+  spdlog::info("stage {}: started", name);
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json result = body();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary_["stages"][name] = seconds;
+  if (!result.is_null()) summary_["results"][name] = std::move(result);
+  spdlog::info("stage {}: done in {:.2f} s", name, seconds);
+}
+
+void StageTimer::skip(const std::string& name, const std::string& reason) {
+  spdlog::info("stage {}: skipped ({})", name, reason);
+  summary_["skipped"][name] = reason;
+}
+
+double StageTimer::total_seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+}  // namespace reconplan

@@ -1,0 +1,36 @@
+#pragma once
+// Progress for long stages: a redrawn bar when stderr is a terminal, plain periodic log lines
+// otherwise (CI logs, pipes).
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+namespace reconplan {
+
+class Progress {
+ public:
+  /// total = 0: unknown (only a counter is shown).
+  Progress(std::string label, std::uint64_t total, double line_interval_s = 5.0);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  /// Thread safe. `status` is shown after the counter, e.g. "O=1234 |U|=12".
+  void update(std::uint64_t done, const std::string& status = {});
+  void finish(const std::string& status = {});
+
+ private:
+  void draw(bool final_line);
+  std::string label_;
+  std::uint64_t total_;
+  std::uint64_t done_ = 0;
+  std::string status_;
+  double line_interval_s_;
+  bool tty_;
+  bool finished_ = false;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  std::mutex mutex_;
+};
+
+}  // namespace reconplan
