@@ -29,7 +29,8 @@ Vec3f triangle_normal(const TriangleMesh& mesh, std::size_t triangle);  ///< uni
 /// degenerate triangle) and `what` (e.g. the file name) if the mesh is unusable.
 void validate_mesh(const TriangleMesh& mesh, const std::string& what);
 
-/// Every edge is shared by exactly two triangles with opposite orientation.
+/// Every edge is shared by exactly two triangles with opposite orientation (an empty mesh is not
+/// watertight).
 bool is_watertight(const TriangleMesh& mesh);
 /// Number of edges that are not shared by exactly two consistently oriented triangles.
 std::size_t count_bad_edges(const TriangleMesh& mesh);

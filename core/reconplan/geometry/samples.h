@@ -21,6 +21,9 @@ struct SampleSet {
 /// Area-uniform stratified sampling at `density_per_m2` (expected count = area · density): each
 /// triangle gets floor(area·density) samples plus one with the fractional probability, placed by
 /// stratified barycentric sampling. Deterministic for a given seed, independent of thread count.
+/// Sample areas add up to the surface area: exactly for triangles with area·density ≥ 1 (each of
+/// their n samples gets area/n), in expectation for smaller ones (each sample gets 1/density).
+/// Degenerate triangles get no samples; a density that is not positive throws ConfigError.
 SampleSet sample_surface(const TriangleMesh& mesh, double density_per_m2, std::uint64_t seed);
 
 }  // namespace reconplan
