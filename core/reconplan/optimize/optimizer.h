@@ -13,6 +13,7 @@
 #include "reconplan/camera/camera.h"
 #include "reconplan/camera/view_pose.h"
 #include "reconplan/engine/backend.h"
+#include "reconplan/geometry/samples.h"
 #include "reconplan/util/termination.h"
 
 namespace reconplan {
@@ -24,6 +25,10 @@ struct OptimizationProblem {
   double max_view_distance_m = 0.0;         ///< the heuristic's d_max (independence radius / 2)
   std::vector<ViewPose> initial_views;      ///< the initial network (inside the airspace)
   Box3d scene_bounds;                       ///< bounds of the proxy
+  /// Optional: the engine's samples (same order as Backend::sample_values). Optimizers that add
+  /// views (view count adaptation) place candidates in front of deficient samples; without them
+  /// they sample the airspace uniformly.
+  const SampleSet* samples = nullptr;
   std::uint64_t seed = 1;
   int threads = 0;                          ///< 0 = hardware
 };

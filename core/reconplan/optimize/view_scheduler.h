@@ -1,0 +1,112 @@
+#pragma once
+// The view scheduler shared by the optimizer plugins (simplex, nlopt): paper §4.2 without the
+// per-view position search, which a LocalSearchStrategy supplies.
+//
+// One round:
+//   1. select a set of mutually independent views: views are visited in a random order where
+//      views optimized less often come first with higher probability (weighted sampling without
+//      replacement), and a view joins the set if it is farther than 2·d_max plus both views'
+//      search reaches from every view already in it (their candidates then see disjoint samples,
+//      so optimizing them together equals optimizing them one after the other);
+//   2. deactivate the set; evaluate each view's current pose (exact orientation) and, phase by
+//      phase, all candidates that the views' searches ask for, in ONE evaluate_candidates call per
+//      phase, with the orientation searched at every candidate;
+//   3. each view takes the best safe candidate if it beats its current pose (raw ΔO and penalised
+//      cost), so every accepted move lowers O at the time it is accepted; activate the set.
+// One iteration = one view optimized. Termination: the summed gain of the last `window`
+// iterations below `threshold`·O, max iterations, max wall time, or the external Termination.
+//
+// Optional view count adaptation (beyond the paper, §6.6): periodically remove views whose
+// removal raises O by less than `removal_threshold`, and, while the fraction of samples with
+// h ≥ h_max is below `target_fraction` and fewer than `max_views` views exist, add the best of a
+// batch of candidate views placed in front of deficient samples.
+//
+// The result depends only on the config and the seed, not on the thread count: the schedule is
+// drawn from seed-derived streams, and each view's search gets its own stream per round.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reconplan/config/parameters.h"
+#include "reconplan/geometry/samples.h"
+#include "reconplan/optimize/local_search.h"
+#include "reconplan/optimize/optimizer.h"
+
+namespace reconplan {
+
+struct ViewSchedulerOptions {
+  std::uint64_t max_iterations = 0;     ///< views optimized; 0 = no limit
+  double max_time_s = 0.0;              ///< wall time of solve(); 0 = no limit
+  std::uint64_t convergence_window = 100;  ///< K: iterations over which the gain is summed
+  double convergence_threshold = 1e-3;  ///< stop when gain(last K) < threshold · O
+  double boundary_margin_m = 2.5;       ///< clearance below which candidates are penalised
+  double boundary_penalty = 0.5;        ///< share of a candidate's gain lost at clearance 0
+  std::uint64_t max_views_per_set = 0;  ///< 0 = as many as are independent
+  double progress_interval_s = 5.0;     ///< progress line interval (non-terminal)
+  // View count adaptation (§6.6).
+  bool adapt_view_count = false;
+  double target_fraction = 0.95;        ///< wanted fraction of samples with h ≥ h_max
+  std::uint64_t max_views = 0;          ///< view budget; 0 = twice the initial count
+  double removal_threshold = 1.0;       ///< a view is negligible if removing it raises O less
+  std::uint64_t adapt_interval = 0;     ///< iterations between adaptations; 0 = the view count
+  std::uint64_t add_candidates = 32;    ///< candidate views evaluated per addition batch
+  double add_standoff_fraction = 0.5;   ///< candidate distance from a deficient sample, · d_max
+
+  /// Throws ConfigError naming the field.
+  void check() const;
+};
+
+/// Adds the scheduler's parameters (shared by every plugin using it) to a plugin schema.
+void add_view_scheduler_parameters(ParameterSchema& schema);
+ViewSchedulerOptions view_scheduler_options(const ParameterSet& params);
+
+class ViewScheduler {
+ public:
+  ViewScheduler(ViewSchedulerOptions options, std::shared_ptr<const LocalSearchStrategy> strategy);
+
+  /// Validates the problem (backend, airspace, d_max) and moves initial views that lie outside
+  /// the airspace straight up to the nearest safe altitude (InputError if there is none).
+  void setup(const OptimizationProblem& problem);
+  OptimizationResult solve(const Termination& termination);
+
+  /// Diagnostics of the last solve (tests): one record per round.
+  struct RoundRecord {
+    std::vector<std::uint32_t> set;     ///< the views optimized together
+    std::vector<std::uint32_t> moved;   ///< those that took a new pose
+    std::vector<ViewPose> new_poses;    ///< the poses they took (same order as moved)
+    double objective_before = 0.0;      ///< O with every view active, before the round
+    double objective_after = 0.0;       ///< O after the round
+    double predicted_change = 0.0;      ///< Σ over moved views of ΔO(new pose) − ΔO(current pose)
+  };
+  void set_record_rounds(bool on) { record_rounds_ = on; }
+  const std::vector<RoundRecord>& rounds() const { return rounds_; }
+
+ private:
+  struct ViewState {
+    std::unique_ptr<ViewSearch> search;
+    std::uint64_t times_optimized = 0;
+    bool removed = false;
+  };
+  std::vector<std::uint32_t> select_independent_set(std::uint64_t round);
+  /// Returns the decrease of O (≥ 0).
+  double optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round);
+  /// Returns the change of the view count (adds and removes).
+  /// Returns how many views were added and removed.
+  std::size_t adapt_view_count(std::uint64_t adaptation, nlohmann::json& log);
+  std::vector<Vec3d> addition_candidates(std::mt19937_64& rng, std::size_t count) const;
+  double penalised(double delta, double clearance) const;
+  void create_search(std::uint32_t id, std::uint64_t salt);
+  std::size_t num_alive() const;
+
+  ViewSchedulerOptions options_;
+  std::shared_ptr<const LocalSearchStrategy> strategy_;
+  OptimizationProblem problem_;
+  bool ready_ = false;
+  std::vector<ViewState> views_;
+  std::uint64_t evaluations_ = 0;
+  bool record_rounds_ = false;
+  std::vector<RoundRecord> rounds_;
+};
+
+}  // namespace reconplan

@@ -1,0 +1,176 @@
+#pragma once
+// A test fixture implementing the Backend interface with a known, cheap function, so that the
+// scheduler can be tested without ray casting:
+//   - a view at p sees sample s iff |p − x_s| ≤ d_max and p lies on the side the normal faces;
+//   - h(s) = Σ_{i<j seeing s} scale · w_i · w_j with w = 1 − d/d_max (pairwise, like Eq. 6);
+//   - O = Σ sample_cost(h, count) (engine/objective.h), ΔO exact by recomputation.
+// The orientation does not matter in this model; a searched orientation is nadir.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "reconplan/engine/backend.h"
+#include "reconplan/geometry/samples.h"
+
+namespace reconplan::test {
+
+class AnalyticBackend final : public Backend {
+ public:
+  AnalyticBackend(SampleSet samples, double d_max, double scale = 6.0, ObjectiveParams params = {})
+      : samples_(std::move(samples)), d_max_(d_max), scale_(scale), params_(params) {}
+
+  /// Samples on a regular grid of the plane z = 0 (normals up), spacing `step`, in [0, size]².
+  static SampleSet ground_grid(double size, double step) {
+    SampleSet s;
+    for (double y = 0.5 * step; y < size; y += step)
+      for (double x = 0.5 * step; x < size; x += step) {
+        s.positions.emplace_back(float(x), float(y), 0.0f);
+        s.normals.emplace_back(0.0f, 0.0f, 1.0f);
+        s.areas.push_back(float(step * step));
+        s.triangles.push_back(0);
+      }
+    return s;
+  }
+
+  void setup(const EngineScene&) override {}
+  std::string description() const override { return "analytic test backend"; }
+
+  void set_views(std::span<const ViewPose> views) override {
+    poses_.assign(views.begin(), views.end());
+    active_.assign(views.size(), true);
+    dirty_ = true;
+  }
+  std::uint32_t add_view(const ViewPose& pose) override {
+    poses_.push_back(pose);
+    active_.push_back(true);
+    dirty_ = true;
+    return static_cast<std::uint32_t>(poses_.size() - 1);
+  }
+  std::size_t num_views() const override { return poses_.size(); }
+  ViewPose view(std::uint32_t id) const override { return poses_.at(id); }
+  bool is_active(std::uint32_t id) const override { return active_.at(id); }
+  void deactivate_views(std::span<const std::uint32_t> ids) override {
+    for (auto id : ids) active_.at(id) = false;
+    dirty_ = true;
+  }
+  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      poses_.at(ids[k]) = poses[k];
+      active_.at(ids[k]) = true;
+    }
+    dirty_ = true;
+  }
+
+  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override {
+    refresh();
+    ++batches_;
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+      const CandidateQuery& q = queries[k];
+      CandidateResult& r = results[k];
+      r.pose.position = q.position;
+      r.pose.yaw_deg = q.search_orientation ? 0.0 : q.yaw_deg;
+      r.pose.pitch_deg = q.search_orientation ? -90.0 : q.pitch_deg;
+      double delta = 0.0;
+      std::uint32_t visible = 0;
+      for (std::size_t s = 0; s < samples_.size(); ++s) {
+        const double w_new = weight(q.position, s);
+        if (w_new <= 0.0) continue;
+        ++visible;
+        const double extra = scale_ * w_new * sum_w_[s];
+        delta += sample_cost(float(h_[s] + extra), count_[s] + 1, params_) - sample_cost(float(h_[s]), count_[s], params_);
+      }
+      r.delta_objective = delta;
+      r.visible_samples = visible;
+    }
+  }
+
+  double removal_delta(std::uint32_t id) override {
+    const double with = objective();
+    active_.at(id) = false;
+    dirty_ = true;
+    const double without = objective();
+    active_.at(id) = true;
+    dirty_ = true;
+    return without - with;
+  }
+
+  double objective() const override {
+    refresh();
+    return objective_;
+  }
+  EngineFigures figures() const override {
+    refresh();
+    return compute_figures(sample_values(), observation_counts(), params_);
+  }
+  std::vector<float> sample_values() const override {
+    refresh();
+    return std::vector<float>(h_.begin(), h_.end());
+  }
+  std::vector<std::uint32_t> observation_counts() const override {
+    refresh();
+    return count_;
+  }
+  std::vector<std::uint32_t> visible_samples(const ViewPose& pose) override {
+    std::vector<std::uint32_t> out;
+    for (std::size_t s = 0; s < samples_.size(); ++s)
+      if (weight(pose.position, s) > 0.0) out.push_back(std::uint32_t(s));
+    return out;
+  }
+  void intersect(std::span<const Ray>, std::span<Hit> hits) const override {
+    for (Hit& h : hits) h = Hit{};
+  }
+
+  const SampleSet& samples() const { return samples_; }
+  std::uint64_t batches() const { return batches_; }
+
+ private:
+  double weight(const Vec3d& p, std::size_t s) const {
+    const Vec3d x = samples_.positions[s].cast<double>();
+    const Vec3d n = samples_.normals[s].cast<double>();
+    if ((p - x).dot(n) <= 0.0) return 0.0;
+    const double d = (p - x).norm();
+    return d < d_max_ ? 1.0 - d / d_max_ : 0.0;
+  }
+  /// Recomputes h, Σw, counts and O from the active views after a change.
+  void refresh() const {
+    if (!dirty_) return;
+    const std::size_t n = samples_.size();
+    h_.assign(n, 0.0f);
+    sum_w_.assign(n, 0.0);
+    count_.assign(n, 0u);
+    std::vector<double> h(n, 0.0);
+    for (std::size_t v = 0; v < poses_.size(); ++v) {
+      if (!active_[v]) continue;
+      for (std::size_t s = 0; s < n; ++s) {
+        const double w = weight(poses_[v].position, s);
+        if (w <= 0.0) continue;
+        h[s] += scale_ * w * sum_w_[s];
+        sum_w_[s] += w;
+        ++count_[s];
+      }
+    }
+    objective_ = 0.0;
+    for (std::size_t s = 0; s < n; ++s) {
+      h_[s] = float(h[s]);
+      objective_ += sample_cost(h_[s], count_[s], params_);
+    }
+    dirty_ = false;
+  }
+
+  SampleSet samples_;
+  double d_max_;
+  double scale_;
+  ObjectiveParams params_;
+  std::vector<ViewPose> poses_;
+  std::vector<bool> active_;
+  std::uint64_t batches_ = 0;
+  mutable bool dirty_ = true;
+  mutable std::vector<float> h_;
+  mutable std::vector<double> sum_w_;
+  mutable std::vector<std::uint32_t> count_;
+  mutable double objective_ = 0.0;
+};
+
+}  // namespace reconplan::test

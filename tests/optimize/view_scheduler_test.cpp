@@ -1,0 +1,194 @@
+#include "reconplan/optimize/view_scheduler.h"
+
+#include <gtest/gtest.h>
+
+#include "reconplan/config/config_node.h"
+#include "reconplan/optimize/simplex_search.h"
+#include "reconplan/util/error.h"
+#include "scheduler_fixture.h"
+
+namespace reconplan {
+namespace {
+
+using test::AnalyticProblem;
+
+std::shared_ptr<const LocalSearchStrategy> simplex() { return std::make_shared<SimplexStrategy>(0.1); }
+
+ViewSchedulerOptions limited(std::uint64_t iterations) {
+  ViewSchedulerOptions o;
+  o.max_iterations = iterations;
+  o.convergence_threshold = 0.0;  // run the full budget
+  return o;
+}
+
+TEST(ViewScheduler, EveryAcceptedMoveLowersTheObjectiveWhenItIsAccepted) {
+  AnalyticProblem p;
+  ViewSchedulerOptions o = limited(150);
+  o.max_views_per_set = 1;  // one move per round: the round's change is the move's change
+  ViewScheduler s(o, simplex());
+  s.set_record_rounds(true);
+  s.setup(p.problem);
+  const double initial = p.backend->objective();
+  const auto result = s.solve(Termination());
+  std::size_t moves = 0;
+  for (const auto& r : s.rounds()) {
+    ASSERT_EQ(r.set.size(), 1u);
+    if (r.moved.empty()) {
+      EXPECT_NEAR(r.objective_after, r.objective_before, 1e-6 * r.objective_before);
+    } else {
+      ++moves;
+      EXPECT_LT(r.objective_after, r.objective_before);
+      EXPECT_NEAR(r.objective_after - r.objective_before, r.predicted_change, 1e-6 * r.objective_before);
+    }
+  }
+  EXPECT_GT(moves, 20u);
+  EXPECT_LT(result.history.back().objective, initial);
+  EXPECT_EQ(result.iterations, 150u);
+  EXPECT_EQ(result.termination_reason, "max_iterations");
+}
+
+TEST(ViewScheduler, IndependentSetsAreFarApartAndTheirGainsAddUp) {
+  AnalyticProblem p;
+  ViewScheduler s(limited(200), simplex());
+  s.set_record_rounds(true);
+  s.setup(p.problem);
+  s.solve(Termination());
+  std::size_t multi = 0;
+  for (const auto& r : s.rounds()) {
+    if (r.set.size() > 1) ++multi;
+    // Gains of views that see disjoint samples add up exactly.
+    EXPECT_NEAR(r.objective_after - r.objective_before, r.predicted_change, 1e-6 * r.objective_before);
+  }
+  EXPECT_GT(multi, 10u) << "the 3 x 3 grid 50 m apart with d_max 30 m has independent views";
+}
+
+TEST(ViewScheduler, NoAcceptedViewEverLeavesTheAirspace) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    AnalyticProblem p(seed, 30.0, /*in_streets=*/true);
+    ViewSchedulerOptions o = limited(90);
+    o.boundary_margin_m = 1.0;
+    ViewScheduler s(o, std::make_shared<SimplexStrategy>(0.2));  // 6 m simplices in 8 m streets
+    s.set_record_rounds(true);
+    s.setup(p.problem);
+    const auto result = s.solve(Termination());
+    std::size_t moves = 0;
+    for (const auto& r : s.rounds()) {
+      for (const ViewPose& v : r.new_poses) {
+        ++moves;
+        ASSERT_TRUE(p.airspace->is_safe(v.position)) << "seed " << seed << ": " << v.position.transpose();
+      }
+    }
+    for (const ViewPose& v : result.views) ASSERT_TRUE(p.airspace->is_safe(v.position)) << "seed " << seed;
+    EXPECT_GT(moves, 0u);
+  }
+}
+
+TEST(ViewScheduler, SameSeedSameResultWhateverTheThreadCount) {
+  auto run = [](std::uint64_t seed, int threads) {
+    AnalyticProblem p(seed);
+    p.problem.threads = threads;
+    ViewScheduler s(limited(120), simplex());
+    s.setup(p.problem);
+    return s.solve(Termination()).views;
+  };
+  const auto a = run(7, 1);
+  EXPECT_TRUE(test::same_views(a, run(7, 2)));
+  EXPECT_TRUE(test::same_views(a, run(7, 1)));
+  EXPECT_FALSE(test::same_views(a, run(8, 1)));
+}
+
+TEST(ViewScheduler, StopsWhenTheGainOverTheWindowIsSmall) {
+  AnalyticProblem p;
+  ViewSchedulerOptions o;
+  o.convergence_window = 30;
+  o.convergence_threshold = 1e-3;
+  o.max_iterations = 20000;
+  ViewScheduler s(o, simplex());
+  s.setup(p.problem);
+  const auto result = s.solve(Termination());
+  EXPECT_EQ(result.termination_reason, "converged");
+  EXPECT_LT(result.iterations, 20000u);
+  EXPECT_GE(result.history.size(), 2u);
+  EXPECT_LE(result.history.back().objective, result.history.front().objective);
+  EXPECT_TRUE(result.details.contains("final"));
+}
+
+TEST(ViewScheduler, HonoursTheExternalTermination) {
+  AnalyticProblem p;
+  ViewScheduler s(ViewSchedulerOptions{}, simplex());
+  s.setup(p.problem);
+  const auto result = s.solve(Termination(0.0));
+  EXPECT_EQ(result.termination_reason, "time_limit");
+  EXPECT_EQ(result.views.size(), p.problem.initial_views.size());
+}
+
+TEST(ViewScheduler, AdaptationAddsViewsUntilTheTargetAndRemovesUselessOnes) {
+  AnalyticProblem p;
+  p.problem.initial_views.resize(2);  // far too few views for the block
+  ViewPose useless;                    // sees no sample at all: removing it costs nothing
+  useless.position = Vec3d(-8, -8, 100);
+  p.problem.initial_views.push_back(useless);
+  ViewSchedulerOptions o;
+  o.adapt_view_count = true;
+  o.target_fraction = 0.6;
+  o.max_views = 24;
+  o.adapt_interval = 5;
+  o.max_iterations = 250;
+  o.convergence_window = 40;
+  ViewScheduler s(o, simplex());
+  s.setup(p.problem);
+  const double initial_fraction = p.backend->figures().fraction_h_ge_hmax;
+  const auto result = s.solve(Termination());
+  const auto f = p.backend->figures();
+  EXPECT_LT(initial_fraction, 0.2);
+  EXPECT_GT(result.views.size(), 3u);
+  EXPECT_LE(result.views.size(), 24u);
+  EXPECT_TRUE(f.fraction_h_ge_hmax >= 0.6 || result.views.size() == 24u) << f.fraction_h_ge_hmax;
+  for (const ViewPose& v : result.views) {
+    EXPECT_GT((v.position - useless.position).norm(), 1e-9) << "the useless view should have been removed";
+    EXPECT_TRUE(p.airspace->is_safe(v.position));
+  }
+  EXPECT_EQ(result.details.at("final_view_count").get<std::size_t>(), result.views.size());
+}
+
+TEST(ViewScheduler, InitialViewsOutsideTheAirspaceAreLiftedOrRejected) {
+  AnalyticProblem p;
+  p.problem.initial_views[0].position = Vec3d(63, 63, 10);  // inside a building
+  ViewScheduler s(limited(1), simplex());
+  s.setup(p.problem);
+  const ViewPose v = p.backend->view(0);
+  EXPECT_TRUE(p.airspace->is_safe(v.position));
+  EXPECT_NEAR(v.position.x(), 63.0, 1e-12);
+  EXPECT_GT(v.position.z(), 22.5);
+
+  AnalyticProblem q;
+  q.problem.initial_views[0].position = Vec3d(500, 63, 10);  // far outside the bounds
+  ViewScheduler t(limited(1), simplex());
+  EXPECT_THROW(t.setup(q.problem), InputError);
+
+  AnalyticProblem r;
+  r.problem.initial_views.clear();
+  EXPECT_THROW(t.setup(r.problem), InputError);
+}
+
+TEST(ViewSchedulerOptions, DefaultsRoundTripAndBadValuesAreRejected) {
+  ParameterSchema schema;
+  add_view_scheduler_parameters(schema);
+  const ViewSchedulerOptions o = view_scheduler_options(default_parameters(schema, "optimizer 'test'"));
+  const ViewSchedulerOptions d;
+  EXPECT_EQ(o.convergence_window, d.convergence_window);
+  EXPECT_EQ(o.convergence_threshold, d.convergence_threshold);
+  EXPECT_EQ(o.target_fraction, d.target_fraction);
+  EXPECT_EQ(o.adapt_view_count, d.adapt_view_count);
+
+  ConfigNode node = ConfigNode::map(SourceLocation{"x.yaml", 1, 1});
+  node.set("boundary_penalty", ConfigNode::scalar("2", SourceLocation{"x.yaml", 4, 21}));
+  EXPECT_THROW(bind_parameters(schema, node, "optimizer 'test'"), ConfigError);
+
+  ViewSchedulerOptions bad;
+  bad.convergence_window = 0;
+  EXPECT_THROW(bad.check(), ConfigError);
+}
+
+}  // namespace
+}  // namespace reconplan
