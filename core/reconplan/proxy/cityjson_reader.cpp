@@ -1,0 +1,290 @@
+#include "reconplan/proxy/cityjson_reader.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "reconplan/scene/polygon_triangulation.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan::proxy {
+namespace {
+
+using nlohmann::json;
+
+bool is_construction(const std::string& type) {
+  static const std::set<std::string> kTypes = {
+      "Building", "BuildingPart", "BuildingInstallation", "BuildingConstructiveElement", "Bridge",
+      "BridgePart", "BridgeInstallation", "BridgeConstructiveElement", "OtherConstruction"};
+  return kTypes.count(type) > 0;
+}
+
+std::string lod_text(const json& geometry) {
+  const auto it = geometry.find("lod");
+  if (it == geometry.end()) return "";
+  if (it->is_string()) return it->get<std::string>();
+  if (it->is_number()) {
+    std::ostringstream s;
+    s << it->get<double>();
+    return s.str();
+  }
+  return "";
+}
+
+double lod_value(const std::string& lod) {
+  try {
+    return std::stod(lod);
+  } catch (const std::exception&) {
+    return -1.0;
+  }
+}
+
+class Reader {
+ public:
+  Reader(const std::filesystem::path& path, const CityJsonOptions& options) : path_(path), options_(options) {}
+
+  CityModel read() {
+    const json doc = parse();
+    model_.version = doc.value("version", std::string());
+    if (model_.version.empty() || !(model_.version.rfind("1.", 0) == 0 || model_.version.rfind("2.", 0) == 0))
+      fail("unsupported CityJSON version '" + model_.version + "' (1.0, 1.1 and 2.0 are supported)");
+    read_reference_system(doc);
+    read_vertices(doc);
+    const auto objects = doc.find("CityObjects");
+    if (objects == doc.end() || !objects->is_object()) fail("no 'CityObjects'");
+    select_geometries(*objects);
+    for (const auto& [geometry, id] : selected_) triangulate_geometry(*geometry, id);
+    if (triangles_.empty()) fail("the buildings have no usable surfaces (all polygons degenerate)");
+    if (model_.skipped_surfaces)
+      spdlog::warn("{}: skipped {} degenerate or untriangulable polygons", path_.string(), model_.skipped_surfaces);
+    build_mesh();
+    return std::move(model_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError(path_.string() + ": " + message);
+  }
+
+  json parse() const {
+    std::ifstream in(path_);
+    if (!in) fail("cannot open the CityJSON file");
+    json doc;
+    try {
+      doc = json::parse(in);
+    } catch (const json::parse_error& e) {
+      fail(std::string("invalid JSON: ") + e.what());
+    }
+    if (!doc.is_object() || doc.value("type", std::string()) != "CityJSON")
+      fail("not a CityJSON file (the top-level \"type\" must be \"CityJSON\")");
+    return doc;
+  }
+
+  void read_reference_system(const json& doc) {
+    const auto metadata = doc.find("metadata");
+    if (metadata == doc.end() || !metadata->is_object()) return;
+    const auto rs = metadata->find("referenceSystem");
+    if (rs == metadata->end() || !rs->is_string()) return;
+    model_.georeference.crs_name = rs->get<std::string>();
+    model_.georeference.epsg = parse_epsg_code(model_.georeference.crs_name);
+  }
+
+  void read_vertices(const json& doc) {
+    Vec3d scale = Vec3d::Ones(), translate = Vec3d::Zero();
+    if (const auto t = doc.find("transform"); t != doc.end()) {
+      try {
+        for (int k = 0; k < 3; ++k) {
+          scale[k] = t->at("scale").at(k).get<double>();
+          translate[k] = t->at("translate").at(k).get<double>();
+        }
+      } catch (const json::exception&) {
+        fail("'transform' needs 'scale' and 'translate' arrays of three numbers");
+      }
+    }
+    const auto vertices = doc.find("vertices");
+    if (vertices == doc.end() || !vertices->is_array()) fail("no 'vertices' array");
+    vertices_.reserve(vertices->size());
+    for (std::size_t k = 0; k < vertices->size(); ++k) {
+      const json& v = (*vertices)[k];
+      if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+        fail("vertex " + std::to_string(k) + " is not an array of three numbers");
+      Vec3d p(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+      p = p.cwiseProduct(scale) + translate;
+      if (!p.allFinite()) fail("vertex " + std::to_string(k) + " is not finite");
+      vertices_.push_back(p);
+    }
+  }
+
+  void select_geometries(const json& objects) {
+    std::set<std::string> lods;
+    std::size_t constructions = 0;
+    for (const auto& [id, object] : objects.items()) {
+      if (!is_construction(object.value("type", std::string()))) continue;
+      ++constructions;
+      const auto geometries = object.find("geometry");
+      if (geometries == object.end() || !geometries->is_array()) continue;
+      const json* chosen = nullptr;
+      for (const json& g : *geometries) {
+        const std::string lod = lod_text(g);
+        if (!lod.empty()) lods.insert(lod);
+        if (!options_.lod.empty()) {
+          if (lod == options_.lod && !chosen) chosen = &g;
+        } else if (!chosen || lod_value(lod) > lod_value(lod_text(*chosen))) {
+          chosen = &g;
+        }
+      }
+      if (chosen) selected_.emplace_back(chosen, id);
+    }
+    model_.lods_available.assign(lods.begin(), lods.end());
+    if (constructions == 0) fail("the model has no buildings (no city object of type Building, BuildingPart, Bridge, ...)");
+    if (selected_.empty()) {
+      std::string available;
+      for (const auto& l : model_.lods_available) available += (available.empty() ? "" : ", ") + l;
+      if (!options_.lod.empty())
+        fail("no building has geometry at LoD " + options_.lod + " (available: " +
+             (available.empty() ? "none" : available) + "); set proxy.lod to one of them or leave it empty");
+      fail("the buildings have no geometry");
+    }
+    std::set<std::string> used;
+    for (const auto& s : selected_) used.insert(s.second);
+    model_.buildings = used.size();
+  }
+
+  void triangulate_geometry(const json& geometry, const std::string& id) {
+    const std::string type = geometry.value("type", std::string());
+    const auto boundaries = geometry.find("boundaries");
+    if (boundaries == geometry.end()) {
+      ++model_.skipped_geometries;
+      return;
+    }
+    try {
+      if (type == "MultiSurface" || type == "CompositeSurface") {
+        for (const json& surface : *boundaries) triangulate_surface(surface, id);
+      } else if (type == "Solid") {
+        for (const json& shell : *boundaries)
+          for (const json& surface : shell) triangulate_surface(surface, id);
+      } else if (type == "MultiSolid" || type == "CompositeSolid") {
+        for (const json& solid : *boundaries)
+          for (const json& shell : solid)
+            for (const json& surface : shell) triangulate_surface(surface, id);
+      } else {
+        ++model_.skipped_geometries;  // GeometryInstance, MultiPoint, MultiLineString
+        spdlog::debug("{}: object {}: geometry type '{}' skipped", path_.string(), id, type);
+      }
+    } catch (const json::exception& e) {
+      fail("object " + id + ": malformed '" + type + "' boundaries (" + e.what() + ")");
+    }
+  }
+
+  /// One polygon: rings of vertex indices, the first the outer one.
+  void triangulate_surface(const json& surface, const std::string& id) {
+    std::vector<std::vector<int>> rings;
+    for (const json& ring : surface) {
+      std::vector<int> r;
+      for (const json& index : ring) {
+        const long k = index.get<long>();
+        if (k < 0 || k >= static_cast<long>(vertices_.size()))
+          fail("object " + id + ": vertex index " + std::to_string(k) + " out of range (" +
+               std::to_string(vertices_.size()) + " vertices)");
+        if (r.empty() || vertices_[r.back()] != vertices_[k]) r.push_back(static_cast<int>(k));
+      }
+      while (r.size() > 1 && vertices_[r.front()] == vertices_[r.back()]) r.pop_back();
+      rings.push_back(std::move(r));
+    }
+    if (rings.empty() || rings[0].size() < 3) {
+      ++model_.skipped_surfaces;
+      return;
+    }
+    // Plane of the outer ring, relative to its first vertex (precision with CRS coordinates).
+    const Vec3d base = vertices_[rings[0][0]];
+    Vec3d n = Vec3d::Zero();
+    for (std::size_t k = 0; k < rings[0].size(); ++k)
+      n += (vertices_[rings[0][k]] - base).cross(vertices_[rings[0][(k + 1) % rings[0].size()]] - base);
+    if (n.norm() < 1e-10) {
+      ++model_.skipped_surfaces;
+      return;
+    }
+    n.normalize();
+    const Vec3d axis = std::abs(n.x()) < 0.9 ? Vec3d::UnitX() : Vec3d::UnitY();
+    const Vec3d u = axis.cross(n).normalized(), v = n.cross(u);
+    auto project = [&](const std::vector<int>& ring) {
+      std::vector<Vec2d> flat;
+      for (int k : ring) flat.emplace_back((vertices_[k] - base).dot(u), (vertices_[k] - base).dot(v));
+      return flat;
+    };
+    std::vector<int> all = rings[0];
+    std::vector<std::vector<Vec2d>> holes;
+    for (std::size_t r = 1; r < rings.size(); ++r)
+      if (rings[r].size() >= 3) {
+        holes.push_back(project(rings[r]));
+        all.insert(all.end(), rings[r].begin(), rings[r].end());
+      }
+    std::vector<std::array<int, 3>> triangles;
+    try {
+      triangles = scene::triangulate_polygon(project(rings[0]), holes);
+    } catch (const Error&) {
+      try {  // a broken hole should not lose the whole wall or roof
+        triangles = scene::triangulate_polygon(project(rings[0]));
+      } catch (const Error&) {
+        ++model_.skipped_surfaces;
+        return;
+      }
+    }
+    ++model_.surfaces;
+    for (const auto& t : triangles) triangles_.push_back({all[t[0]], all[t[1]], all[t[2]]});
+  }
+
+  void build_mesh() {
+    // Compact to the vertices used, in local coordinates around a rounded origin.
+    std::map<int, int> remap;
+    Vec3d lo = Vec3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const auto& t : triangles_)
+      for (int k : t) {
+        lo = lo.cwiseMin(vertices_[k]);
+        hi = hi.cwiseMax(vertices_[k]);
+      }
+    model_.georeference.origin = local_origin_for(lo, hi);
+    model_.ground_z = lo.z();
+    TriangleMesh& mesh = model_.mesh;
+    for (const auto& t : triangles_) {
+      Vec3i tri;
+      for (int c = 0; c < 3; ++c) {
+        auto [it, inserted] = remap.try_emplace(t[c], static_cast<int>(mesh.vertices.size()));
+        if (inserted) mesh.vertices.push_back((vertices_[t[c]] - model_.georeference.origin).cast<float>());
+        tri[c] = it->second;
+      }
+      if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) mesh.triangles.push_back(tri);
+    }
+    if (options_.ground_plane) {
+      const double m = options_.ground_margin_m;
+      const Vec3d o = model_.georeference.origin;
+      const int base = static_cast<int>(mesh.vertices.size());
+      for (const Vec2d& c : {Vec2d(lo.x() - m, lo.y() - m), Vec2d(hi.x() + m, lo.y() - m), Vec2d(hi.x() + m, hi.y() + m),
+                             Vec2d(lo.x() - m, hi.y() + m)})
+        mesh.vertices.emplace_back(static_cast<float>(c.x() - o.x()), static_cast<float>(c.y() - o.y()),
+                                   static_cast<float>(lo.z() - o.z()));
+      mesh.triangles.emplace_back(base, base + 1, base + 2);
+      mesh.triangles.emplace_back(base, base + 2, base + 3);
+    }
+  }
+
+  std::filesystem::path path_;
+  CityJsonOptions options_;
+  CityModel model_;
+  std::vector<Vec3d> vertices_;
+  std::vector<std::pair<const json*, std::string>> selected_;
+  std::vector<std::array<int, 3>> triangles_;
+};
+
+}  // namespace
+
+CityModel read_cityjson(const std::filesystem::path& path, const CityJsonOptions& options) {
+  return Reader(path, options).read();
+}
+
+}  // namespace reconplan::proxy

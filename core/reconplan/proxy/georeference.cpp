@@ -1,0 +1,42 @@
+#include "reconplan/proxy/georeference.h"
+
+#include <cctype>
+#include <cmath>
+#include <regex>
+
+namespace reconplan::proxy {
+
+nlohmann::json Georeference::to_json() const {
+  nlohmann::json j;
+  j["epsg"] = epsg;
+  j["crs_name"] = crs_name;
+  j["wkt"] = wkt;
+  j["origin"] = {origin.x(), origin.y(), origin.z()};
+  j["known"] = known();
+  return j;
+}
+
+int parse_epsg_code(const std::string& crs_name) {
+  static const std::regex patterns[] = {
+      std::regex(R"(^\s*EPSG\s*:\s*(\d+)\s*$)", std::regex::icase),
+      std::regex(R"(^urn:ogc:def:crs:EPSG:[^:]*:(\d+)$)", std::regex::icase),
+      std::regex(R"(^https?://www\.opengis\.net/def/crs/EPSG/[^/]+/(\d+)/?$)", std::regex::icase),
+  };
+  std::smatch match;
+  for (const auto& pattern : patterns)
+    if (std::regex_match(crs_name, match, pattern)) {
+      try {
+        return std::stoi(match[1].str());
+      } catch (const std::exception&) {
+        return 0;
+      }
+    }
+  return 0;
+}
+
+Vec3d local_origin_for(const Vec3d& lo, const Vec3d& hi) {
+  const Vec3d center = 0.5 * (lo + hi);
+  return {std::round(center.x()), std::round(center.y()), 0.0};
+}
+
+}  // namespace reconplan::proxy

@@ -1,0 +1,36 @@
+#pragma once
+// Where the local frame of a proxy lies on Earth. The planner works in local metres (x east,
+// y north, z up) around `origin`; inputs in a projected reference system (a DSM in UTM, a CityJSON
+// model in RD New) are shifted by `origin` so that single-precision meshes keep millimetres.
+// Mission writers convert back with to_crs() and then to latitude/longitude/height with PROJ or
+// GeographicLib, using `epsg` or `wkt`. Note the local axes are the CRS's grid axes (easting,
+// northing), which differ from true ENU by the grid convergence (< 2° within a UTM zone).
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reconplan/geometry/types.h"
+
+namespace reconplan::proxy {
+
+struct Georeference {
+  int epsg = 0;               ///< EPSG code of the horizontal (or compound) CRS; 0 if unknown
+  std::string wkt;            ///< WKT of the CRS where the input had one (DSM rasters); else empty
+  std::string crs_name;       ///< the reference system as the input wrote it (e.g. a CityJSON URL)
+  Vec3d origin = Vec3d::Zero();  ///< CRS coordinates of the local origin (local = crs − origin)
+
+  bool known() const { return epsg != 0 || !wkt.empty(); }
+  Vec3d to_crs(const Vec3d& local) const { return local + origin; }
+  Vec3d to_local(const Vec3d& crs) const { return crs - origin; }
+  nlohmann::json to_json() const;
+};
+
+/// The EPSG code in a CRS name: "EPSG:28992", "urn:ogc:def:crs:EPSG::7415",
+/// "https://www.opengis.net/def/crs/EPSG/0/7415" (and the http:// variant); 0 if none.
+int parse_epsg_code(const std::string& crs_name);
+
+/// A local origin for data spanning [lo, hi]: the horizontal centre rounded to whole metres (so
+/// the shift is exact in every format), z = 0 (heights stay absolute).
+Vec3d local_origin_for(const Vec3d& lo, const Vec3d& hi);
+
+}  // namespace reconplan::proxy

@@ -1,0 +1,87 @@
+#pragma once
+// The scene proxy of §4.1 from any input: a simulated nadir capture of a built-in scene, a
+// triangle mesh, a nadir point cloud, a DSM raster or a CityJSON city model. Every input gives a
+// proxy mesh (what the planner samples and ray-casts), a conservative height field of that mesh
+// (what the height-map airspace dilates) and the georeference of the local frame.
+//
+// Config section `proxy`:
+//
+// | parameter       | type | default       | meaning                                                      |
+// |-----------------|------|---------------|--------------------------------------------------------------|
+// | source          | text | nadir_capture | nadir_capture (built-in scene), mesh, point_cloud, dsm, cityjson |
+// | path            | text | ""            | input file (all sources but nadir_capture)                   |
+// | cell_size_m     | real | 0             | height map cell; 0: 2 × gsd (nadir, cloud), pixel (dsm), auto (mesh) |
+// | gsd_m           | real | 0             | median GSD of the capture; 0: 0.1 (nadir_capture) or estimated (cloud) |
+// | lod             | text | ""            | CityJSON LoD ("2", "1.2"); empty: each building's highest    |
+// | median_filter   | bool | true          | 3×3 median filter against outliers (height-map sources)      |
+// | fill_holes      | bool | true          | fill cells without data from their neighbours (§4.1); mesh and cityjson inputs set uncovered cells to their lowest height instead |
+// | discontinuity_m | real | 0             | height step meshed as a vertical wall; 0: 3 cells            |
+// | simplify        | bool | true          | merge flat regions of the height-map mesh                    |
+// | remesh          | bool | false         | mesh / cityjson: replace the input by its height-map proxy   |
+// | ground_margin_m | real | 10            | cityjson: the ground plane extends this far beyond buildings |
+// | max_cells       | int  | 50000000      | refuse height maps larger than this (memory guard)           |
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reconplan/config/parameters.h"
+#include "reconplan/geometry/mesh.h"
+#include "reconplan/proxy/georeference.h"
+#include "reconplan/proxy/height_map.h"
+#include "reconplan/proxy/height_map_airspace.h"
+
+namespace reconplan::proxy {
+
+enum class ProxySource { NadirCapture, Mesh, PointCloud, Dsm, CityJson };
+const char* proxy_source_name(ProxySource source);
+
+struct ProxyOptions {
+  ProxySource source = ProxySource::NadirCapture;
+  std::filesystem::path path;     ///< input file (every source but NadirCapture)
+  double cell_size_m = 0;         ///< 0: automatic (see the table above)
+  double gsd_m = 0;               ///< 0: 0.1 m for a nadir capture, estimated for a point cloud
+  std::string lod;                ///< CityJSON LoD; empty: highest
+  bool median_filter = true;
+  bool fill_holes = true;
+  double discontinuity_m = 0;     ///< 0: three cells
+  bool simplify = true;
+  bool remesh = false;
+  double ground_margin_m = 10;
+  std::int64_t max_cells = 50'000'000;
+
+  /// Throws ConfigError naming the bad field.
+  void check() const;
+};
+
+ParameterSchema proxy_schema();
+/// Options from a section bound against proxy_schema(). `base_dir` resolves a relative `path`
+/// (the directory of the config file); empty: the working directory.
+ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::path& base_dir = {});
+
+struct Proxy {
+  TriangleMesh mesh;          ///< the proxy, local coordinates (x east, y north, z up)
+  HeightMap height_map;       ///< every point of `mesh` lies in some column cell × (−∞, height]
+  Georeference georeference;  ///< the local frame on Earth (origin zero and unknown CRS for built-in scenes)
+  nlohmann::json statistics;  ///< cells, triangles before/after simplification, time, memory
+};
+
+/// Builds the proxy. `scene` is the ground-truth mesh of a built-in scene and is needed (only)
+/// for ProxySource::NadirCapture. Throws InputError for unusable inputs (with the file and what is
+/// wrong), ConfigError for inconsistent options.
+Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene = nullptr);
+
+/// The height-map airspace of a proxy, reading the geofence file (in the input's coordinates).
+std::unique_ptr<HeightMapAirspace> build_height_map_airspace(const Proxy& proxy, const HeightMapAirspaceOptions& options);
+
+/// Peak resident memory of this process so far, in bytes (0 where unknown).
+std::size_t peak_memory_bytes();
+
+}  // namespace reconplan::proxy
+
+namespace reconplan {
+// The `proxy:` section's schema next to the other sections' schemas (scene_schema(), ...).
+using proxy::proxy_schema;
+}  // namespace reconplan

@@ -1,0 +1,156 @@
+// CityJSON: with and without `transform`, LoD selection, holes, reference systems, the shared
+// samples, and models without buildings.
+#include <gtest/gtest.h>
+
+#include "reconplan/proxy/cityjson_reader.h"
+#include "reconplan/proxy/proxy_builder.h"
+#include "test_helpers.h"
+
+namespace reconplan::proxy {
+namespace {
+
+// A 10 × 10 × h box as a Solid (outward rings), vertices 0-7.
+std::string box_boundaries(int base) {
+  auto v = [&](int k) { return std::to_string(base + k); };
+  return "[[[[" + v(0) + "," + v(3) + "," + v(2) + "," + v(1) + "]],[[" + v(4) + "," + v(5) + "," + v(6) + "," + v(7) +
+         "]],[[" + v(0) + "," + v(1) + "," + v(5) + "," + v(4) + "]],[[" + v(1) + "," + v(2) + "," + v(6) + "," + v(5) +
+         "]],[[" + v(2) + "," + v(3) + "," + v(7) + "," + v(6) + "]],[[" + v(3) + "," + v(0) + "," + v(4) + "," + v(7) +
+         "]]]]";
+}
+
+std::string box_vertices(double x, double y, double h, double scale = 1.0) {
+  std::string s;
+  const double xs[4] = {x, x + 10, x + 10, x}, ys[4] = {y, y, y + 10, y + 10};
+  for (int level = 0; level < 2; ++level)
+    for (int k = 0; k < 4; ++k) {
+      if (!s.empty()) s += ",";
+      s += "[" + std::to_string(xs[k] / scale) + "," + std::to_string(ys[k] / scale) + "," +
+           std::to_string((level ? h : 0.0) / scale) + "]";
+    }
+  return s;
+}
+
+std::string box_model(bool with_transform) {
+  // The same box at CRS (155000, 463000): plain coordinates, or integers with scale 0.01 and a translation.
+  const std::string vertices = with_transform ? "[[0,0,0],[1000,0,0],[1000,1000,0],[0,1000,0],[0,0,600],[1000,0,600],[1000,1000,600],[0,1000,600]]"
+                                              : "[" + box_vertices(155000, 463000, 6) + "]";
+  const std::string transform = with_transform ? R"("transform": {"scale": [0.01, 0.01, 0.01], "translate": [155000, 463000, 0]},)" : "";
+  return R"({"type": "CityJSON", "version": ")" + std::string(with_transform ? "2.0" : "1.1") + R"(", )" + transform +
+         R"("metadata": {"referenceSystem": "https://www.opengis.net/def/crs/EPSG/0/7415"},
+            "CityObjects": {"b1": {"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" +
+         box_boundaries(0) + R"(}]}}, "vertices": )" + vertices + "}";
+}
+
+TEST(CityJson, ReadsModelsWithAndWithoutTransformAlike) {
+  testing::ScratchDir dir;
+  for (bool with_transform : {false, true}) {
+    const CityModel m = read_cityjson(dir.write("box.json", box_model(with_transform)));
+    EXPECT_EQ(m.buildings, 1u);
+    EXPECT_EQ(m.georeference.epsg, 7415);
+    EXPECT_EQ(m.georeference.crs_name, "https://www.opengis.net/def/crs/EPSG/0/7415");
+    EXPECT_EQ(m.mesh.num_triangles(), 12u + 2u);  // box + ground plane
+    const Box3f box = bounding_box(m.mesh);
+    // The box spans CRS 155000-155010 × 463000-463010; the ground plane 10 m more each side.
+    EXPECT_NEAR(box.min().x() + m.georeference.origin.x(), 154990.0, 1e-3) << with_transform;
+    EXPECT_NEAR(box.max().y() + m.georeference.origin.y(), 463020.0, 1e-3) << with_transform;
+    EXPECT_NEAR(box.max().z(), 6.0, 1e-4);
+    // 6 box faces of 100 + 60·4 m² and a 30 × 30 m ground plane.
+    EXPECT_NEAR(surface_area(m.mesh), 2 * 100 + 4 * 60 + 900, 1e-2);
+  }
+}
+
+TEST(CityJson, SelectsTheHighestLodOrTheOneAsked) {
+  testing::ScratchDir dir;
+  const std::string model = R"({"type": "CityJSON", "version": "2.0",
+      "CityObjects": {"b": {"type": "Building", "geometry": [
+         {"type": "Solid", "lod": "1", "boundaries": )" + box_boundaries(0) + R"(},
+         {"type": "Solid", "lod": "2.2", "boundaries": )" + box_boundaries(8) + R"(}]}},
+      "vertices": [)" + box_vertices(0, 0, 6) + "," + box_vertices(0, 0, 9) + "]}";
+  const auto path = dir.write("lods.json", model);
+  EXPECT_NEAR(bounding_box(read_cityjson(path).mesh).max().z(), 9.0, 1e-4);
+  CityJsonOptions lod1;
+  lod1.lod = "1";
+  const CityModel m1 = read_cityjson(path, lod1);
+  EXPECT_NEAR(bounding_box(m1.mesh).max().z(), 6.0, 1e-4);
+  EXPECT_EQ(m1.lods_available, (std::vector<std::string>{"1", "2.2"}));
+  CityJsonOptions lod3;
+  lod3.lod = "3";
+  try {
+    read_cityjson(path, lod3);
+    FAIL() << "LoD 3 does not exist";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("available: 1, 2.2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CityJson, TriangulatesPolygonsWithHoles) {
+  testing::ScratchDir dir;
+  // A flat 10 × 10 roof with a 4 × 4 courtyard as a MultiSurface.
+  const std::string model = R"({"type": "CityJSON", "version": "1.0",
+      "CityObjects": {"r": {"type": "BuildingPart", "geometry": [{"type": "MultiSurface", "lod": 2,
+         "boundaries": [[[0, 1, 2, 3], [4, 7, 6, 5]]]}]}},
+      "vertices": [[0,0,3],[10,0,3],[10,10,3],[0,10,3],[3,3,3],[7,3,3],[7,7,3],[3,7,3]]})";
+  CityJsonOptions no_ground;
+  no_ground.ground_plane = false;
+  const CityModel m = read_cityjson(dir.write("hole.json", model), no_ground);
+  EXPECT_NEAR(surface_area(m.mesh), 100.0 - 16.0, 1e-6);
+  for (std::size_t t = 0; t < m.mesh.num_triangles(); ++t) EXPECT_GT(triangle_normal(m.mesh, t).z(), 0.99f);
+  EXPECT_EQ(m.georeference.epsg, 0);  // no referenceSystem: unknown
+}
+
+TEST(CityJson, ModelsWithoutBuildingsAreRejected) {
+  testing::ScratchDir dir;
+  const std::string terrain_only = R"({"type": "CityJSON", "version": "2.0",
+      "CityObjects": {"t": {"type": "TINRelief", "geometry": [{"type": "CompositeSurface", "lod": "1",
+         "boundaries": [[[0, 1, 2]]]}]}}, "vertices": [[0,0,0],[1,0,0],[0,1,0]]})";
+  try {
+    read_cityjson(dir.write("terrain.json", terrain_only));
+    FAIL() << "a model without buildings must be rejected";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no buildings"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("terrain.json"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_cityjson(dir.write("broken.json", "{\"type\": \"CityJSON\", ")), InputError);
+  EXPECT_THROW(read_cityjson(dir.write("other.json", R"({"type": "FeatureCollection"})")), InputError);
+  EXPECT_THROW(read_cityjson(dir.file("missing.json")), InputError);
+  const std::string bad_index = R"({"type": "CityJSON", "version": "2.0", "CityObjects": {"b": {"type": "Building",
+      "geometry": [{"type": "MultiSurface", "lod": "1", "boundaries": [[[0, 1, 7]]]}]}}, "vertices": [[0,0,0],[1,0,0]]})";
+  EXPECT_THROW(read_cityjson(dir.write("index.json", bad_index)), InputError);
+}
+
+std::filesystem::path shared_sample(const std::string& name) {
+  return std::filesystem::path(RECONPLAN_SOURCE_DIR) / ".." / "shared" / "data" / "cityjson" / name;
+}
+
+TEST(CityJson, ReadsTheSharedRotterdamSample) {
+  const auto path = shared_sample("rotterdam_subset.json");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample not found: " << path;
+  const CityModel m = read_cityjson(path);
+  EXPECT_EQ(m.version, "2.0");
+  EXPECT_EQ(m.buildings, 16u);
+  EXPECT_EQ(m.skipped_surfaces, 12u);  // the file has 12 zero-area walls, rings like [66, 66, 84, 84]
+  EXPECT_EQ(m.surfaces, 248u - 12u);  // every other polygon is triangulated
+  // RD New coordinates: the origin is near the data, the local mesh near zero.
+  EXPECT_NEAR(m.georeference.origin.x(), 90409.32 + 500, 600);
+  EXPECT_NEAR(m.georeference.origin.y(), 435440.44 + 200, 600);
+  EXPECT_LT(bounding_box(m.mesh).max().head<2>().cwiseAbs().maxCoeff(), 500.f);
+}
+
+TEST(CityJson, BuildsAProxyFromTheSharedDenHaagSample) {
+  const auto path = shared_sample("denhaag_subset.city.json");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample not found: " << path;
+  ProxyOptions o;
+  o.source = ProxySource::CityJson;
+  o.path = path;
+  o.cell_size_m = 0.5;
+  const Proxy p = build_proxy(o);
+  EXPECT_EQ(p.statistics["cityjson"]["version"], "1.1");
+  EXPECT_GT(p.statistics["cityjson"]["buildings"].get<int>(), 0);
+  EXPECT_FALSE(p.georeference.known());  // the file names no reference system
+  // The metadata's extent tops out at 14.739 m.
+  EXPECT_NEAR(p.height_map.height_range().second, 14.739, 0.01);
+  EXPECT_NEAR(p.height_map.height_range().first, 3.451, 0.01);
+}
+
+}  // namespace
+}  // namespace reconplan::proxy
