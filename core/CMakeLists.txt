@@ -6,7 +6,7 @@
 #                       mission, benchmark, pipeline), each a shared library on top of the core.
 #   reconplan           the CLI (core/reconplan/cli), linking all of them.
 # Sources of the core modules are globbed; files ending in _test.cpp are excluded.
-set(RECONPLAN_CORE_MODULES util config plugin geometry camera scene engine airspace optimize tour io)
+set(RECONPLAN_CORE_MODULES util config plugin geometry camera scene engine airspace optimize tour io plot)
 set(RECONPLAN_CORE_SOURCES "")
 foreach(_module IN LISTS RECONPLAN_CORE_MODULES)
   file(GLOB _srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/reconplan/${_module}/*.cpp")
@@ -17,6 +17,27 @@ list(FILTER RECONPLAN_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 configure_file(reconplan/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/reconplan/version.h" @ONLY)
 
 add_library(reconplan_core SHARED ${RECONPLAN_CORE_SOURCES})
+
+# --- Embedded default config (owner: infra) -------------------------------------------------------
+# configs/default.yaml is compiled into the core as a byte array (reconplan::default_config()), so
+# that `reconplan plan` needs no input file. The .cpp is regenerated at build time whenever the
+# YAML changes, by a tiny CMake script written here (bytes → hex, so any content is safe).
+set(_embed_yaml "${PROJECT_SOURCE_DIR}/configs/default.yaml")
+set(_embed_cpp "${CMAKE_CURRENT_BINARY_DIR}/generated/default_config_data.cpp")
+set(_embed_script "${CMAKE_CURRENT_BINARY_DIR}/generated/embed_default_config.cmake")
+file(CONFIGURE OUTPUT "${_embed_script}" @ONLY CONTENT [==[
+file(READ "${INPUT}" hex HEX)
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+file(WRITE "${OUTPUT}" "// Generated from configs/default.yaml by core/CMakeLists.txt; do not edit.\n"
+  "namespace reconplan::detail {\nextern const unsigned char kEmbeddedDefaultConfig[];\n"
+  "const unsigned char kEmbeddedDefaultConfig[] = {${bytes} 0x00};\n}\n")
+]==])
+add_custom_command(OUTPUT "${_embed_cpp}"
+  COMMAND "${CMAKE_COMMAND}" "-DINPUT=${_embed_yaml}" "-DOUTPUT=${_embed_cpp}" -P "${_embed_script}"
+  DEPENDS "${_embed_yaml}" "${_embed_script}"
+  COMMENT "Embedding configs/default.yaml")
+target_sources(reconplan_core PRIVATE "${_embed_cpp}")
+# --- end of embedded default config ---------------------------------------------------------------
 target_include_directories(reconplan_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>")

@@ -106,6 +106,11 @@ ParameterSet bind_parameters(const ParameterSchema& schema, const ConfigNode& no
 /// All defaults (throws if the schema has required parameters).
 ParameterSet default_parameters(const ParameterSchema& schema, const std::string& owner);
 
+/// A value as it would be written in YAML ("2.5", "true", "[1, 2]", "RRTConnect").
+std::string param_value_text(const ParamValue& value);
+/// The allowed values of a spec: "[1, 10000]", ">= 0", "<= 5", "one of a, b", or empty.
+std::string param_constraint_text(const ParamSpec& spec);
+
 /// The closest of `candidates` to `word` by edit distance, or empty if none is reasonably close.
 std::string nearest_match(const std::string& word, const std::vector<std::string>& candidates);
 

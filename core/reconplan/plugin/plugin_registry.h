@@ -74,6 +74,14 @@ class PluginRegistry {
   std::vector<std::shared_ptr<void>> libraries_;  ///< one per entry of plugins_
 };
 
+/// The `plugins.paths` of a config (a list of directories or library files, or one string),
+/// relative paths resolved against the directory of the file that set them. Throws ConfigError
+/// with the location for anything else under `plugins:`.
+std::vector<std::filesystem::path> plugin_search_paths(const ConfigNode& config);
+
+/// <dir of the reconplan_core library>/reconplan/plugins: the build or install tree's plugins.
+std::filesystem::path default_plugin_directory();
+
 /// Inspects one library file: checks entry point, ABI version and kind. Throws PluginError with the
 /// loader's message, "missing entry point", "ABI version N, expected M" or "unknown kind".
 PluginInfo inspect_plugin_library(const std::filesystem::path& library);
