@@ -1,0 +1,109 @@
+// `reconplan export PLAN_DIR`: converts a finished plan (PLAN_DIR/views.{json,csv} and
+// PLAN_DIR/trajectory.json, as `plan` writes them) into the mission formats of the config's
+// `mission` section (formats, flavour, geodetic_origin), e.g.
+//   reconplan export out/default --set 'mission.geodetic_origin={lat: 47.37, lon: 8.54, h: 410}'
+//   reconplan export out/default -o out/missions --set 'mission.formats=[qgc, kml]' --set mission.flavour=both
+// Without a geodetic origin in the config, the one stored in trajectory.json (if any) is used.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "reconplan/cli/command.h"
+#include "reconplan/cli/common.h"
+#include "reconplan/io/view_io.h"
+#include "reconplan/mission/plan_missions.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExportOptions {
+  ConfigOptions config;
+  std::string plan_dir;
+  std::string output_dir;
+};
+
+nlohmann::json read_json_file(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("export: cannot open " + path.string() + " (is this a plan output directory?)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("export: " + path.string() + " is not valid JSON: " + e.what());
+  }
+}
+
+Camera camera_from(const nlohmann::json& trajectory) {
+  Camera camera;
+  if (!trajectory.contains("camera")) return camera;
+  const auto& c = trajectory["camera"];
+  camera.name = c.value("name", camera.name);
+  camera.sensor_width_mm = c.value("sensor_width_mm", camera.sensor_width_mm);
+  camera.sensor_height_mm = c.value("sensor_height_mm", camera.sensor_height_mm);
+  camera.focal_length_mm = c.value("focal_length_mm", camera.focal_length_mm);
+  camera.width_px = c.value("width_px", camera.width_px);
+  camera.height_px = c.value("height_px", camera.height_px);
+  camera.check();
+  return camera;
+}
+
+int run_export(const ExportOptions& options) {
+  const fs::path plan_dir(options.plan_dir);
+  const ConfigNode config = load_config_from_options(options.config);
+  PlanMissionOptions mission = PlanMissionOptions::from_config(config);
+
+  const fs::path trajectory_path = plan_dir / "trajectory.json";
+  const nlohmann::json trajectory_json = read_json_file(trajectory_path);
+  const Trajectory trajectory = trajectory_from_json(trajectory_json);
+  fs::path views_path = plan_dir / "views.json";
+  if (!fs::exists(views_path)) views_path = plan_dir / "views.csv";
+  if (!fs::exists(views_path)) throw InputError("export: " + plan_dir.string() + " has no views.json or views.csv");
+  const std::vector<ViewPose> views = read_views(views_path);
+  for (const Flight& f : trajectory.flights) {
+    for (auto v : f.views) {
+      if (v >= views.size()) {
+        throw InputError("export: " + trajectory_path.string() + " refers to view " + std::to_string(v) + " but " +
+                         views_path.string() + " has " + std::to_string(views.size()) + " views");
+      }
+    }
+  }
+  if (!mission.mission.geodetic_origin && trajectory_json.contains("geodetic_origin") &&
+      trajectory_json["geodetic_origin"].is_object()) {
+    const auto& o = trajectory_json["geodetic_origin"];
+    mission.mission.geodetic_origin = GeodeticOrigin{o.at("lat").get<double>(), o.at("lon").get<double>(), o.value("h", 0.0)};
+    spdlog::info("export: using the geodetic origin stored in {}", trajectory_path.string());
+  }
+  mission.flights.max_speed_mps = trajectory_json.value("max_speed_mps", mission.flights.max_speed_mps);
+  mission.flights.waypoint_hold_s = trajectory_json.value("waypoint_hold_s", mission.flights.waypoint_hold_s);
+  std::optional<Box3d> geofence;
+  if (trajectory_json.contains("geofence_enu")) {
+    const auto& g = trajectory_json["geofence_enu"];
+    geofence = Box3d(Vec3d(g["min"][0].get<double>(), g["min"][1].get<double>(), g["min"][2].get<double>()),
+                     Vec3d(g["max"][0].get<double>(), g["max"][1].get<double>(), g["max"][2].get<double>()));
+  }
+  const fs::path out_dir = options.output_dir.empty() ? plan_dir / "export" : fs::path(options.output_dir);
+  const MissionSummary summary = write_missions(views, trajectory, camera_from(trajectory_json), mission.mission,
+                                                mission.flights, geofence, out_dir);
+  spdlog::info("export: {} flights, {} images, {:.0f} m, {:.1f} min -> {} files in {}", trajectory.flights.size(),
+               trajectory.images, trajectory.distance_m, trajectory.duration_s / 60.0, summary.files.size(),
+               out_dir.string());
+  return 0;
+}
+
+const CommandRegistration registration{
+    "export", "Convert a finished plan (views + trajectory.json) into mission files (QGC, KML, GeoJSON, Litchi, COLMAP)",
+    60, [](CLI::App& sub) -> std::function<int()> {
+      auto options = std::make_shared<ExportOptions>();
+      sub.add_option("plan_dir", options->plan_dir, "Output directory of `reconplan plan`")->required();
+      sub.add_option("-o,--output", options->output_dir, "Where to write (default: PLAN_DIR/export)");
+      add_config_options(sub, options->config);
+      return [options] { return run_export(*options); };
+    }};
+
+}  // namespace
+}  // namespace reconplan::cli

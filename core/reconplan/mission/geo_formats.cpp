@@ -1,0 +1,231 @@
+// Geodetic outputs: QGroundControl plans (PX4, ArduPilot), KML, GeoJSON, Litchi CSV.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "reconplan/mission/mission_formats.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan {
+namespace {
+
+const EnuConverter& require_geodetic(const MissionContext& ctx, const char* format) {
+  if (ctx.geodetic == nullptr) {
+    throw Error(std::string(format) + " needs a geodetic origin (mission.geodetic_origin); a programming error: "
+                "callers skip geodetic formats without one");
+  }
+  return *ctx.geodetic;
+}
+
+const Flight& flight_at(const MissionContext& ctx, std::size_t flight) {
+  if (flight >= ctx.trajectory.flights.size()) {
+    throw Error(fmt::format("mission: flight {} does not exist (the plan has {})", flight + 1, ctx.trajectory.flights.size()));
+  }
+  return ctx.trajectory.flights[flight];
+}
+
+double relative_altitude(const MissionContext& ctx, const Vec3d& p) { return p.z() - ctx.trajectory.home_ground_z; }
+
+// Heading for the autopilots: [0, 360).
+double heading(double yaw_deg) { return wrap_yaw_deg(yaw_deg); }
+
+nlohmann::json item(int& sequence, int command, int frame, const std::vector<nlohmann::json>& params,
+                    std::optional<double> altitude = std::nullopt) {
+  nlohmann::json j{{"type", "SimpleItem"}, {"autoContinue", true}, {"command", command},
+                   {"doJumpId", ++sequence}, {"frame", frame},     {"params", params}};
+  if (altitude) {
+    j["Altitude"] = *altitude;
+    j["AltitudeMode"] = 1;  // relative to home
+    j["AMSLAltAboveTerrain"] = nullptr;
+  }
+  return j;
+}
+
+const nlohmann::json kNull = nullptr;
+
+}  // namespace
+
+nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, QgcFlavour flavour) {
+  const EnuConverter& geo = require_geodetic(ctx, "the QGroundControl plan");
+  const Flight& flight = flight_at(ctx, flight_index);
+  const bool px4 = flavour == QgcFlavour::Px4;
+  nlohmann::json items = nlohmann::json::array();
+  int seq = 0;
+
+  const Vec3d home = ctx.trajectory.home;
+  const Geodetic home_geo = geo.to_geodetic(home);
+  // Take off to the altitude of the first waypoint after home (the top of the vertical climb).
+  const Vec3d first_air = flight.waypoints.size() > 1 ? flight.waypoints[1].position : home;
+  items.push_back(item(seq, mav::kCmdNavTakeoff, mav::kFrameGlobalRelativeAlt,
+                       {0, 0, 0, kNull, home_geo.latitude_deg, home_geo.longitude_deg, relative_altitude(ctx, first_air)},
+                       relative_altitude(ctx, first_air)));
+  for (std::size_t i = 1; i + 1 < flight.waypoints.size(); ++i) {
+    const Waypoint& w = flight.waypoints[i];
+    const Geodetic g = geo.to_geodetic(w.position);
+    const double alt = relative_altitude(ctx, w.position);
+    const bool view = w.kind == WaypointKind::View;
+    // PX4 turns the vehicle to param 4 at each waypoint; ArduPilot ignores it (CONDITION_YAW below).
+    const nlohmann::json yaw = px4 ? nlohmann::json(heading(w.yaw_deg)) : kNull;
+    items.push_back(item(seq, mav::kCmdNavWaypoint, mav::kFrameGlobalRelativeAlt,
+                         {view ? ctx.hold_s : 0.0, 0, 0, yaw, g.latitude_deg, g.longitude_deg, alt}, alt));
+    if (!view) continue;
+    if (px4) {
+      // Gimbal manager: pitch, yaw 0 relative to the vehicle (which faces the view's heading).
+      items.push_back(item(seq, mav::kCmdDoGimbalManagerPitchYaw, mav::kFrameMission,
+                           {w.pitch_deg, 0.0, kNull, kNull, 0, 0, 0}));
+    } else {
+      // Absolute heading, default rate, shortest direction, absolute angle.
+      items.push_back(item(seq, mav::kCmdConditionYaw, mav::kFrameMission,
+                           {heading(w.yaw_deg), 0, 0, 0, 0, 0, 0}));
+      items.push_back(item(seq, mav::kCmdDoMountControl, mav::kFrameMission,
+                           {w.pitch_deg, 0.0, 0.0, 0, 0, 0, mav::kMountModeMavlinkTargeting}));
+    }
+    // One image: id 0 (all cameras), interval 0, total 1, sequence number = view index + 1.
+    items.push_back(item(seq, mav::kCmdImageStartCapture, mav::kFrameMission,
+                         {0, 0, 1, static_cast<double>(w.view + 1), kNull, kNull, kNull}));
+  }
+  items.push_back(item(seq, mav::kCmdNavLand, mav::kFrameGlobalRelativeAlt,
+                       {0, 0, 0, kNull, home_geo.latitude_deg, home_geo.longitude_deg, 0.0}, 0.0));
+
+  const Geodetic ground = geo.to_geodetic(Vec3d(home.x(), home.y(), ctx.trajectory.home_ground_z));
+  nlohmann::json polygons = nlohmann::json::array();
+  if (ctx.geofence) {
+    nlohmann::json polygon = nlohmann::json::array();
+    const Box3d& b = *ctx.geofence;
+    for (const Vec2d& c : {Vec2d(b.min().x(), b.min().y()), Vec2d(b.max().x(), b.min().y()),
+                           Vec2d(b.max().x(), b.max().y()), Vec2d(b.min().x(), b.max().y())}) {
+      const Geodetic g = geo.to_geodetic(Vec3d(c.x(), c.y(), 0.0));
+      polygon.push_back({g.latitude_deg, g.longitude_deg});
+    }
+    polygons.push_back({{"inclusion", true}, {"polygon", std::move(polygon)}, {"version", 1}});
+  }
+  return {{"fileType", "Plan"},
+          {"version", 1},
+          {"groundStation", "QGroundControl"},
+          {"mission",
+           {{"version", 2},
+            {"firmwareType", px4 ? mav::kAutopilotPx4 : mav::kAutopilotArduPilot},
+            {"vehicleType", mav::kTypeQuadrotor},
+            {"cruiseSpeed", ctx.max_speed_mps},
+            {"hoverSpeed", ctx.max_speed_mps},
+            {"globalPlanAltitudeMode", 1},
+            {"plannedHomePosition", {ground.latitude_deg, ground.longitude_deg, ground.height_m}},
+            {"items", std::move(items)}}},
+          {"geoFence", {{"version", 2}, {"circles", nlohmann::json::array()}, {"polygons", std::move(polygons)}}},
+          {"rallyPoints", {{"version", 2}, {"points", nlohmann::json::array()}}}};
+}
+
+std::string kml_document(const MissionContext& ctx) {
+  const EnuConverter& geo = require_geodetic(ctx, "KML");
+  auto coordinates = [&](const Vec3d& p) {
+    const Geodetic g = geo.to_geodetic(p);
+    return fmt::format("{:.9f},{:.9f},{:.3f}", g.longitude_deg, g.latitude_deg, g.height_m);
+  };
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>reconplan mission</name>\n";
+  for (std::size_t f = 0; f < ctx.trajectory.flights.size(); ++f) {
+    const Flight& flight = ctx.trajectory.flights[f];
+    out += fmt::format("<Placemark>\n<name>flight {}</name>\n<description>{} images, {:.0f} m, {:.1f} min</description>\n",
+                       f + 1, flight.images, flight.distance_m, flight.duration_s / 60.0);
+    out += "<LineString>\n<altitudeMode>absolute</altitudeMode>\n<coordinates>";
+    for (std::size_t i = 0; i < flight.waypoints.size(); ++i) {
+      out += (i ? " " : "") + coordinates(flight.waypoints[i].position);
+    }
+    out += "</coordinates>\n</LineString>\n</Placemark>\n";
+  }
+  out += "<Folder>\n<name>cameras</name>\n";
+  for (std::size_t f = 0; f < ctx.trajectory.flights.size(); ++f) {
+    for (auto v : ctx.trajectory.flights[f].views) {
+      const ViewPose& view = ctx.views.at(v);
+      out += fmt::format(
+          "<Placemark>\n<name>view {}</name>\n<description>flight {}, yaw {:.1f} deg, pitch {:.1f} deg</description>\n"
+          "<Point>\n<altitudeMode>absolute</altitudeMode>\n<coordinates>{}</coordinates>\n</Point>\n</Placemark>\n",
+          v, f + 1, wrap_yaw_deg(view.yaw_deg), view.pitch_deg, coordinates(view.position));
+    }
+  }
+  out += "</Folder>\n</Document>\n</kml>\n";
+  return out;
+}
+
+nlohmann::json geojson_document(const MissionContext& ctx) {
+  const EnuConverter& geo = require_geodetic(ctx, "GeoJSON");
+  auto position = [&](const Vec3d& p) {
+    const Geodetic g = geo.to_geodetic(p);
+    return nlohmann::json::array({g.longitude_deg, g.latitude_deg, g.height_m});
+  };
+  nlohmann::json features = nlohmann::json::array();
+  for (std::size_t f = 0; f < ctx.trajectory.flights.size(); ++f) {
+    const Flight& flight = ctx.trajectory.flights[f];
+    nlohmann::json line = nlohmann::json::array();
+    for (const Waypoint& w : flight.waypoints) line.push_back(position(w.position));
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "LineString"}, {"coordinates", std::move(line)}}},
+                        {"properties",
+                         {{"kind", "path"}, {"flight", f + 1}, {"images", flight.images},
+                          {"distance_m", flight.distance_m}, {"duration_s", flight.duration_s}}}});
+  }
+  for (std::size_t f = 0; f < ctx.trajectory.flights.size(); ++f) {
+    for (auto v : ctx.trajectory.flights[f].views) {
+      const ViewPose& view = ctx.views.at(v);
+      features.push_back({{"type", "Feature"},
+                          {"geometry", {{"type", "Point"}, {"coordinates", position(view.position)}}},
+                          {"properties",
+                           {{"kind", "camera"}, {"view", v}, {"flight", f + 1},
+                            {"yaw_deg", wrap_yaw_deg(view.yaw_deg)}, {"pitch_deg", view.pitch_deg}}}});
+    }
+  }
+  return {{"type", "FeatureCollection"}, {"features", std::move(features)}};
+}
+
+const std::vector<std::string>& litchi_header() {
+  static const std::vector<std::string> header = [] {
+    std::vector<std::string> h{"latitude",     "longitude",   "altitude(m)", "heading(deg)",
+                               "curvesize(m)", "rotationdir", "gimbalmode",  "gimbalpitchangle"};
+    for (int i = 1; i <= 15; ++i) {
+      h.push_back("actiontype" + std::to_string(i));
+      h.push_back("actionparam" + std::to_string(i));
+    }
+    for (const char* c : {"altitudemode", "speed(m/s)", "poi_latitude", "poi_longitude", "poi_altitude(m)",
+                          "poi_altitudemode", "photo_timeinterval", "photo_distinterval"}) {
+      h.push_back(c);
+    }
+    return h;
+  }();
+  return header;
+}
+
+std::vector<std::string> litchi_csv(const MissionContext& ctx, std::size_t flight_index) {
+  const EnuConverter& geo = require_geodetic(ctx, "Litchi CSV");
+  const Flight& flight = flight_at(ctx, flight_index);
+  std::string header;
+  for (const auto& h : litchi_header()) header += (header.empty() ? "" : ",") + h;
+  header += "\n";
+  // Litchi takes off by itself: the waypoints between the two home entries.
+  std::vector<std::string> rows;
+  for (std::size_t i = 1; i + 1 < flight.waypoints.size(); ++i) {
+    const Waypoint& w = flight.waypoints[i];
+    const Geodetic g = geo.to_geodetic(w.position);
+    // Actions: 0 = stay for (ms), 1 = take photo, -1 = none. Gimbal mode 2 interpolates the pitch.
+    std::vector<std::pair<int, int>> actions;
+    if (w.kind == WaypointKind::View) {
+      if (ctx.hold_s > 0) actions.emplace_back(0, static_cast<int>(std::lround(ctx.hold_s * 1000.0)));
+      actions.emplace_back(1, 0);
+    }
+    while (actions.size() < 15) actions.emplace_back(-1, 0);
+    std::string row = fmt::format("{:.9f},{:.9f},{:.2f},{:.1f},0,0,2,{:.1f}", g.latitude_deg, g.longitude_deg,
+                                  relative_altitude(ctx, w.position), heading(w.yaw_deg), w.pitch_deg);
+    for (const auto& [type, param] : actions) row += fmt::format(",{},{}", type, param);
+    row += fmt::format(",0,{:.1f},0,0,0,0,-1,-1\n", ctx.max_speed_mps);
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::string> parts;
+  for (std::size_t first = 0; first < rows.size(); first += kLitchiMaxWaypoints) {
+    std::string part = header;
+    for (std::size_t i = first; i < std::min(rows.size(), first + kLitchiMaxWaypoints); ++i) part += rows[i];
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
+}  // namespace reconplan

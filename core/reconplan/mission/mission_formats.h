@@ -1,0 +1,68 @@
+#pragma once
+// The mission file formats, each a pure function from the plan to the file's text (written by
+// plan_missions / write_missions, and parsed back field by field in tests/mission).
+//
+// Altitudes: ENU z is metres above the geodetic origin's height. QGroundControl (frame 3,
+// MAV_FRAME_GLOBAL_RELATIVE_ALT) and Litchi (altitude mode 0) use metres above the take-off
+// point, i.e. z − home_ground_z; KML and GeoJSON use ellipsoidal heights.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "reconplan/camera/camera.h"
+#include "reconplan/camera/view_pose.h"
+#include "reconplan/mission/geodetic.h"
+#include "reconplan/trajectory/trajectory.h"
+
+namespace reconplan {
+
+struct MissionContext {
+  const std::vector<ViewPose>& views;
+  const Trajectory& trajectory;
+  Camera camera;
+  const EnuConverter* geodetic = nullptr;  ///< null: ENU only
+  std::optional<Box3d> geofence;            ///< the airspace bounds (ENU), if known
+  double max_speed_mps = 5.0;
+  double hold_s = 0.0;
+};
+
+enum class QgcFlavour { Px4, ArduPilot };
+
+// MAVLink numbers used in the plans.
+namespace mav {
+inline constexpr int kCmdNavWaypoint = 16;
+inline constexpr int kCmdNavLand = 21;
+inline constexpr int kCmdNavTakeoff = 22;
+inline constexpr int kCmdConditionYaw = 115;
+inline constexpr int kCmdDoMountControl = 205;
+inline constexpr int kCmdDoGimbalManagerPitchYaw = 1000;
+inline constexpr int kCmdImageStartCapture = 2000;
+inline constexpr int kFrameMission = 2;
+inline constexpr int kFrameGlobalRelativeAlt = 3;
+inline constexpr int kAutopilotArduPilot = 3;
+inline constexpr int kAutopilotPx4 = 12;
+inline constexpr int kTypeQuadrotor = 2;
+inline constexpr int kMountModeMavlinkTargeting = 2;
+}  // namespace mav
+
+// ENU outputs (geodetic columns added when ctx.geodetic is set).
+std::string views_csv(const MissionContext& ctx);
+nlohmann::json views_json(const MissionContext& ctx);
+std::string trajectory_csv(const MissionContext& ctx);
+nlohmann::json trajectory_json(const MissionContext& ctx);
+std::string colmap_cameras_txt(const Camera& camera);
+std::string colmap_images_txt(const MissionContext& ctx);
+std::string colmap_points3d_txt();
+
+// Geodetic outputs: throw Error if ctx.geodetic is null (callers skip them instead).
+nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight, QgcFlavour flavour);
+std::string kml_document(const MissionContext& ctx);
+nlohmann::json geojson_document(const MissionContext& ctx);
+/// Litchi missions hold at most 99 waypoints: one CSV per part of the flight.
+inline constexpr std::size_t kLitchiMaxWaypoints = 99;
+std::vector<std::string> litchi_csv(const MissionContext& ctx, std::size_t flight);
+const std::vector<std::string>& litchi_header();
+
+}  // namespace reconplan

@@ -1,0 +1,34 @@
+#pragma once
+// The `mission` config section:
+//   mission:
+//     geodetic_origin: {lat: 47.37, lon: 8.54, h: 410}   # ENU (0,0,0); omit for ENU-only outputs
+//     formats: all        # or a list of: views_csv views_json trajectory_csv trajectory_json
+//                         #   qgc kml geojson litchi colmap
+//     flavour: px4        # QGroundControl plans for px4, ardupilot or both
+// qgc, kml, geojson and litchi need the geodetic origin; without one they are skipped (logged).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reconplan/config/config_node.h"
+#include "reconplan/mission/geodetic.h"
+
+namespace reconplan {
+
+struct MissionOptions {
+  std::optional<GeodeticOrigin> geodetic_origin;
+  std::vector<std::string> formats = all_formats();
+  std::vector<std::string> flavours = {"px4"};  ///< "px4" and/or "ardupilot"
+
+  static const std::vector<std::string>& all_formats();
+  /// Formats that need latitude and longitude.
+  static bool needs_geodetic(const std::string& format);
+  bool wants(const std::string& format) const;
+
+  /// Throws ConfigError naming the bad field.
+  void check() const;
+  /// Binds the `mission` section (null: defaults); errors carry file:line:col.
+  static MissionOptions from_config(const ConfigNode& section);
+};
+
+}  // namespace reconplan

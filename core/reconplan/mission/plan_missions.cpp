@@ -1,0 +1,139 @@
+#include "reconplan/mission/plan_missions.h"
+
+#include <fstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "reconplan/mission/mission_formats.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan {
+namespace {
+
+const ConfigNode& section_or_null(const ConfigNode& root, const char* name) {
+  static const ConfigNode null_node;
+  const ConfigNode* node = root.is_map() ? root.find(name) : nullptr;
+  return node != nullptr ? *node : null_node;
+}
+
+class FileWriter {
+ public:
+  explicit FileWriter(std::filesystem::path root) : root_(std::move(root)) {}
+  void write(const std::filesystem::path& relative, const std::string& text) {
+    const auto path = root_ / relative;
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (ec) throw Error("mission: cannot create directory " + path.parent_path().string() + ": " + ec.message());
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw Error("mission: cannot write " + path.string() + " (disk full or no permission?)");
+    files.push_back(path);
+  }
+  std::vector<std::filesystem::path> files;
+
+ private:
+  std::filesystem::path root_;
+};
+
+}  // namespace
+
+PlanMissionOptions PlanMissionOptions::from_config(const ConfigNode& root) {
+  PlanMissionOptions o;
+  o.trajectory = TrajectoryOptions::from_config(section_or_null(root, "trajectory"));
+  o.flights = FlightOptions::from_config(section_or_null(root, "flights"));
+  o.mission = MissionOptions::from_config(section_or_null(root, "mission"));
+  return o;
+}
+
+nlohmann::json MissionSummary::to_json() const {
+  nlohmann::json flights = nlohmann::json::array();
+  for (const Flight& f : trajectory.flights) {
+    flights.push_back({{"images", f.images}, {"distance_m", f.distance_m}, {"duration_s", f.duration_s},
+                       {"routed_legs", f.routed_legs}, {"spline_rerouted_legs", f.spline_rerouted_legs},
+                       {"polyline_legs", f.polyline_legs}});
+  }
+  nlohmann::json written = nlohmann::json::array();
+  for (const auto& p : files) written.push_back(p.string());
+  return {{"flights", std::move(flights)},
+          {"num_flights", trajectory.flights.size()},
+          {"images", trajectory.images},
+          {"distance_m", trajectory.distance_m},
+          {"duration_s", trajectory.duration_s},
+          {"home", {trajectory.home.x(), trajectory.home.y(), trajectory.home.z()}},
+          {"details", trajectory.details},
+          {"files", std::move(written)},
+          {"skipped_formats", skipped}};
+}
+
+MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajectory& trajectory, const Camera& camera,
+                              const MissionOptions& mission, const FlightOptions& flights,
+                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir) {
+  mission.check();
+  MissionSummary summary;
+  summary.trajectory = trajectory;
+  std::optional<EnuConverter> converter;
+  if (mission.geodetic_origin) converter.emplace(*mission.geodetic_origin);
+  const MissionContext ctx{views, trajectory, camera, converter ? &*converter : nullptr, geofence,
+                           flights.max_speed_mps, flights.waypoint_hold_s};
+  FileWriter out(out_dir);
+  for (const std::string& format : mission.formats) {
+    if (MissionOptions::needs_geodetic(format) && !converter) {
+      summary.skipped.push_back(format + ": needs mission.geodetic_origin (lat, lon, h)");
+      continue;
+    }
+    if (format == "views_csv") {
+      out.write("views.csv", views_csv(ctx));
+    } else if (format == "views_json") {
+      out.write("views.json", views_json(ctx).dump(1) + "\n");
+    } else if (format == "trajectory_csv") {
+      out.write("trajectory.csv", trajectory_csv(ctx));
+    } else if (format == "trajectory_json") {
+      out.write("trajectory.json", trajectory_json(ctx).dump(1) + "\n");
+    } else if (format == "colmap") {
+      out.write("colmap/cameras.txt", colmap_cameras_txt(camera));
+      out.write("colmap/images.txt", colmap_images_txt(ctx));
+      out.write("colmap/points3D.txt", colmap_points3d_txt());
+    } else if (format == "qgc") {
+      for (std::size_t f = 0; f < trajectory.flights.size(); ++f) {
+        for (const std::string& flavour : mission.flavours) {
+          const QgcFlavour which = flavour == "ardupilot" ? QgcFlavour::ArduPilot : QgcFlavour::Px4;
+          out.write(fmt::format("qgc/flight_{:02d}.{}.plan", f + 1, flavour), qgc_plan(ctx, f, which).dump(2) + "\n");
+        }
+      }
+    } else if (format == "kml") {
+      out.write("mission.kml", kml_document(ctx));
+    } else if (format == "geojson") {
+      out.write("mission.geojson", geojson_document(ctx).dump(1) + "\n");
+    } else if (format == "litchi") {
+      for (std::size_t f = 0; f < trajectory.flights.size(); ++f) {
+        const auto parts = litchi_csv(ctx, f);
+        for (std::size_t p = 0; p < parts.size(); ++p) {
+          out.write(parts.size() == 1 ? fmt::format("litchi/flight_{:02d}.csv", f + 1)
+                                      : fmt::format("litchi/flight_{:02d}_part{}.csv", f + 1, p + 1),
+                    parts[p]);
+        }
+      }
+    }
+  }
+  for (const auto& s : summary.skipped) spdlog::info("mission: skipped {}", s);
+  summary.files = std::move(out.files);
+  spdlog::info("mission: wrote {} files to {}", summary.files.size(), out_dir.string());
+  return summary;
+}
+
+MissionSummary plan_missions(const std::vector<ViewPose>& views, const TourResult& tour, const Airspace* airspace,
+                             const Camera& camera, const PlanMissionOptions& options,
+                             const std::filesystem::path& out_dir) {
+  if (views.empty()) throw InputError("mission: no views to plan flights for");
+  if (tour.legs.empty() || tour.legs.front().empty()) throw InputError("mission: the tour has no legs (was it solved?)");
+  options.mission.check();
+  const Vec3d home = tour.legs.front().front();
+  const Trajectory trajectory = plan_trajectory(views, tour, airspace, home, options.trajectory, options.flights);
+  std::optional<Box3d> geofence;
+  if (airspace != nullptr) geofence = airspace->bounds();
+  return write_missions(views, trajectory, camera, options.mission, options.flights, geofence, out_dir);
+}
+
+}  // namespace reconplan

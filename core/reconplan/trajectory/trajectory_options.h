@@ -1,0 +1,54 @@
+#pragma once
+// Options of the trajectory stage and of the flight split, with their config sections:
+//
+// trajectory:                       | flights:
+//   sample_spacing_m: 0.5           |   max_flight_time_s: 480   (8 minutes, §6.3)
+//   max_reroute_iterations: 6       |   image_interval_s: 2
+//   polyline_fallback: true         |   max_speed_mps: 5
+//   route_resolution_m: 2           |   waypoint_hold_s: 0
+//   waypoint_tolerance_m: 1         |   home: auto               (or [x, y, z] in ENU metres)
+//   vertical_takeoff: true          |
+#include <optional>
+
+#include "reconplan/config/config_node.h"
+#include "reconplan/config/parameters.h"
+#include "reconplan/geometry/types.h"
+
+namespace reconplan {
+
+struct TrajectoryOptions {
+  /// Spacing of the samples at which the path is checked against the airspace (and written).
+  double sample_spacing_m = 0.5;
+  /// Rounds of inserting via-points into legs whose spline leaves the airspace.
+  int max_reroute_iterations = 6;
+  /// After those rounds, fly the remaining unsafe legs along their (safe) polyline.
+  bool polyline_fallback = true;
+  /// Grid spacing of the router for legs whose straight line is unsafe.
+  double route_resolution_m = 2.0;
+  /// Mission waypoints follow the sampled path within this distance (Douglas-Peucker).
+  double waypoint_tolerance_m = 1.0;
+  /// Take off and land vertically above home (when that column is safe).
+  bool vertical_takeoff = true;
+
+  /// Throws ConfigError naming the bad field.
+  void check() const;
+  static ParameterSchema schema();
+  /// Binds the `trajectory` section (null: defaults).
+  static TrajectoryOptions from_config(const ConfigNode& section);
+};
+
+struct FlightOptions {
+  double max_flight_time_s = 480.0;  ///< battery: the longest flight, take-off to landing
+  double image_interval_s = 2.0;     ///< the camera needs this long between images
+  double max_speed_mps = 5.0;
+  double waypoint_hold_s = 0.0;      ///< hover at each view (added to the time per image)
+  std::optional<Vec3d> home;         ///< none: automatic (see auto_home)
+
+  void check() const;
+  /// The scalar parameters (home is parsed separately: `auto` or a list of three numbers).
+  static ParameterSchema schema();
+  /// Binds the `flights` section (null: defaults). Errors point at the file position.
+  static FlightOptions from_config(const ConfigNode& section);
+};
+
+}  // namespace reconplan
