@@ -23,14 +23,17 @@ if(RECONPLAN_ENABLE_CUDA)
   include(CheckLanguage)
   check_language(CUDA)
   if(CMAKE_CUDA_COMPILER)
+    # Before enable_language: CMake would otherwise pick nvcc's default (sm_75 only). sm_90 machine
+    # code for H100/H200 plus compute_75 PTX that any newer driver can JIT.
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES "90-real;75-virtual")
+    endif()
     enable_language(CUDA)
     find_package(CUDAToolkit REQUIRED)
     set(RECONPLAN_HAVE_CUDA ON)
-    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES OR CMAKE_CUDA_ARCHITECTURES STREQUAL "52")
-      # sm_90 machine code for H100/H200 plus compute_75 PTX that any newer driver can JIT.
-      set(CMAKE_CUDA_ARCHITECTURES "90-real;75-virtual")
-    endif()
-    set(CMAKE_CUDA_STANDARD 20)
+    # CMake 3.25 knows no C++20 flag for nvcc (CUDA_STANDARD 20 fails at generate time), so device
+    # code is C++17: headers shared with .cu files (engine/*.h, heuristic math) must stay C++17.
+    set(CMAKE_CUDA_STANDARD 17)
     set(CMAKE_CUDA_STANDARD_REQUIRED ON)
     message(STATUS "reconplan: CUDA found (${CMAKE_CUDA_COMPILER}), building CUDA code for ${CMAKE_CUDA_ARCHITECTURES}")
   else()

@@ -1,0 +1,22 @@
+# Backend plugin `cuda` (design in cuda_backend.h, usage in docs/gpu.md). Without nvcc only the
+# plugin shell builds: it loads, lists its parameters, and setup() explains how to get CUDA.
+reconplan_add_plugin(KIND backend NAME cuda
+  SOURCES cuda_backend.cpp sah_bvh.cpp sample_clusters.cpp
+  CUDA_SOURCES cuda_check.cpp device_status.cpp device_scene.cpp visibility_pass.cpp orientation_tables.cpp
+               visibility_kernels.cu engine_kernels.cu orientation_kernels.cu
+  TESTS tests/sah_bvh_test.cpp tests/cuda_backend_test.cpp)
+
+# Eigen is host-only in this plugin: it must not compile its CUDA half-precision support under nvcc.
+target_compile_definitions(reconplan_backend_cuda_obj PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:EIGEN_NO_CUDA>)
+
+if(RECONPLAN_HAVE_CUDA)
+  # Standalone check and benchmark of the BVH and visibility kernels (not a test).
+  add_executable(reconplan_cuda_ray_bench bench/ray_bench.cpp)
+  target_link_libraries(reconplan_cuda_ray_bench PRIVATE reconplan_backend_cuda_obj reconplan_warnings)
+  install(TARGETS reconplan_cuda_ray_bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
+
+# The parity tests load the cpu backend and the smith2018 heuristic from the build tree.
+if(TARGET test_backend_cuda)
+  add_dependencies(test_backend_cuda reconplan_backend_cpu reconplan_heuristic_smith2018)
+endif()

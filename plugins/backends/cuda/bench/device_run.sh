@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The cuda backend's checks and figures on a GPU machine, from an unpacked GPU bundle
+# (scripts/make-gpu-bundle.sh, docs/gpu.md). Not a test: it prints and saves what it measures.
+#
+# Usage: device_run.sh BUNDLE_DIR OUT_DIR STEPS...
+#   tests      the plugin's GoogleTest binary (bin/test_backend_cuda, copied into the bundle)
+#   rays       reconplan_cuda_ray_bench: brute-force check, then rays/s on a ~1M-triangle city
+#   engine     reconplan bench-engine on goth1-dense (~1M triangles) for cuda and for cpu
+#   plan-cuda  reconplan plan on goth1-like with the cuda backend (time per stage in summary.json)
+#   plan-cpu   the same with the cpu backend (all CPU cores), as the reference objective
+set -uo pipefail
+bundle=$1
+out=$2
+shift 2
+export PATH="$bundle/bin:$PATH"
+mkdir -p "$out"
+run() {  # run NAME TIMEOUT_S CMD...: output to $out/NAME.log, status and wall time to run.log
+  local name=$1 limit=$2
+  shift 2
+  local t0=$(date +%s.%N)
+  timeout "$limit" "$@" >"$out/$name.log" 2>&1
+  local rc=$?
+  printf '%-12s rc=%-3s %7.1f s  %s\n' "$name" "$rc" "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')" "$*" | tee -a "$out/run.log"
+  tail -n 4 "$out/$name.log"
+}
+{ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader; echo "cpus: $(nproc)"; } |
+  tee -a "$out/run.log"
+for step in "$@"; do
+  case "$step" in
+    tests) run tests 240 "$bundle/bin/test_backend_cuda" --gtest_color=no ;;
+    rays) run rays 240 reconplan_cuda_ray_bench --triangles 1000000 --reps 5 ;;
+    engine)
+      run engine_cuda 240 reconplan bench-engine --scene goth1-dense --backend cuda --batch 512 --moves 20 \
+        --repetitions 3 -o "$out/engine_cuda.json"
+      run engine_cpu 300 reconplan bench-engine --scene goth1-dense --backend cpu --batch 512 --moves 4 \
+        --repetitions 1 -o "$out/engine_cpu.json" ;;
+    plan-cuda)
+      run plan_cuda 300 reconplan plan --set scene.preset=goth1-like --set backend.plugin=cuda -o /tmp/plan_cuda
+      cp /tmp/plan_cuda/summary.json "$out/plan_cuda_summary.json" 2>/dev/null ;;
+    plan-cpu)
+      run plan_cpu 420 reconplan plan --set scene.preset=goth1-like --set backend.plugin=cpu -o /tmp/plan_cpu
+      cp /tmp/plan_cpu/summary.json "$out/plan_cpu_summary.json" 2>/dev/null ;;
+    *) echo "device_run: unknown step '$step'" | tee -a "$out/run.log" ;;
+  esac
+done

@@ -1,0 +1,12 @@
+#pragma once
+// The device view of the BVH that host code passes to launchers (no CUDA types needed).
+#include "sah_bvh.h"
+
+namespace reconplan::cuda {
+
+struct DeviceBvhView {
+  const BvhNode* nodes = nullptr;
+  const BvhTriangle* triangles = nullptr;
+};
+
+}  // namespace reconplan::cuda

@@ -1,0 +1,737 @@
+// Backend plugin `cuda`: the reconstructability engine on an NVIDIA GPU (see cuda_backend.h).
+//
+// | parameter              | default  | unit | meaning                                                         |
+// |------------------------|----------|------|-----------------------------------------------------------------|
+// | device                 | 0        |      | CUDA device index                                               |
+// | ray_epsilon_m          | 0.02     | m    | visibility segments stop this short of the sample (as `cpu`)     |
+// | max_queries_per_launch | 67108864 |      | visible (candidate, sample) pairs per launch group (~60 B each)  |
+//
+// Without nvcc at build time the plugin still loads; setup() then throws a DeviceError that says
+// how to get a CUDA build.
+#include "cuda_backend.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+
+#include <boost/config.hpp>
+#include <spdlog/spdlog.h>
+
+#include "reconplan/engine/heuristic.h"
+#include "reconplan/plugin/plugin.h"
+#include "reconplan/util/error.h"
+
+#if defined(RECONPLAN_WITH_CUDA)
+#include "device_scene.h"
+#include "device_status.h"
+#include "engine_kernels.h"
+#include "orientation_tables.h"
+#include "reconplan/engine/frustum.h"
+#include "reconplan/engine/orientation_search.h"
+#include "visibility_pass.h"
+#endif
+
+namespace reconplan::cuda {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+[[maybe_unused]] constexpr const char* kNoCudaMessage =
+    "cuda backend: this build of reconplan has no CUDA code (nvcc was not found when it was compiled); install the "
+    "CUDA toolkit (nvcc) and rebuild, or set `backend: cpu` (or `backend: auto`)";
+}  // namespace
+
+ParameterSchema CudaBackend::schema() {
+  ParameterSchema s;
+  s.integer("device", 0).range(0, 64).describe("CUDA device index");
+  s.real("ray_epsilon_m", 0.02)
+      .range(0.0, 1.0)
+      .with_unit("m")
+      .describe("visibility segments stop this short of the sample so its own surface does not occlude it");
+  s.integer("max_queries_per_launch", 1 << 26)
+      .range(1 << 16, std::int64_t(1) << 30)
+      .describe("visible (candidate, sample) pairs per launch group; bounds device memory (24 bytes each)");
+  return s;
+}
+
+// The device is checked at construction, so that `backend: auto` (pipeline/backend_selection.cpp)
+// can fall back to cpu on the DeviceError before any work is done.
+CudaBackend::CudaBackend(const ParameterSet& params)
+    : device_index_(static_cast<int>(params.get_int("device"))),
+      ray_epsilon_m_(params.get_real("ray_epsilon_m")),
+      max_queries_(params.get_int("max_queries_per_launch")) {
+#if defined(RECONPLAN_WITH_CUDA)
+  open_device(device_index_);
+#else
+  throw DeviceError(kNoCudaMessage);
+#endif
+}
+
+void CudaBackend::require_setup(const char* what) const {
+  if (!device_) throw Error(std::string("cuda backend: ") + what + " called before setup() (a caller bug)");
+}
+
+void CudaBackend::check_id(std::uint32_t id, const char* what) const {
+  if (id >= views_.size()) {
+    throw Error(std::string("cuda backend: ") + what + ": view id " + std::to_string(id) + " does not exist (" +
+                std::to_string(views_.size()) + " views)");
+  }
+}
+
+ViewPose CudaBackend::view(std::uint32_t id) const {
+  check_id(id, "view");
+  return views_[id].pose;
+}
+
+bool CudaBackend::is_active(std::uint32_t id) const {
+  check_id(id, "is_active");
+  return views_[id].active;
+}
+
+#if !defined(RECONPLAN_WITH_CUDA)
+
+// ------------------------------------------------------------------------------------------------
+// Built without nvcc: the plugin loads (so `reconplan plugins` lists it) but cannot run.
+struct DeviceState {};
+
+CudaBackend::~CudaBackend() = default;
+
+void CudaBackend::setup(const EngineScene&) { throw DeviceError(kNoCudaMessage); }
+std::string CudaBackend::description() const { return "cuda: not available (built without CUDA)"; }
+void CudaBackend::set_views(std::span<const ViewPose>) { require_setup("set_views"); }
+std::uint32_t CudaBackend::add_view(const ViewPose&) { require_setup("add_view"); return 0; }
+void CudaBackend::deactivate_views(std::span<const std::uint32_t>) { require_setup("deactivate_views"); }
+void CudaBackend::activate_views(std::span<const std::uint32_t>, std::span<const ViewPose>) { require_setup("activate_views"); }
+void CudaBackend::evaluate_candidates(std::span<const CandidateQuery>, std::span<CandidateResult>) { require_setup("evaluate_candidates"); }
+double CudaBackend::removal_delta(std::uint32_t) { require_setup("removal_delta"); return 0.0; }
+double CudaBackend::objective() const { require_setup("objective"); return 0.0; }
+EngineFigures CudaBackend::figures() const { require_setup("figures"); return {}; }
+std::vector<float> CudaBackend::sample_values() const { require_setup("sample_values"); return {}; }
+std::vector<std::uint32_t> CudaBackend::observation_counts() const { require_setup("observation_counts"); return {}; }
+std::vector<std::uint32_t> CudaBackend::visible_samples(const ViewPose&) { require_setup("visible_samples"); return {}; }
+void CudaBackend::intersect(std::span<const Ray>, std::span<Hit>) const { require_setup("intersect"); }
+nlohmann::json CudaBackend::statistics() const { return {{"available", false}}; }
+nlohmann::json CudaBackend::microbenchmark(const nlohmann::json&) { require_setup("microbenchmark"); return {}; }
+void CudaBackend::add_rays(std::span<const std::uint32_t>) {}
+void CudaBackend::refresh() {}
+
+}  // namespace reconplan::cuda
+
+/// `backend: auto` asks this before choosing: 1 if a usable device is present, else 0 with the
+/// reason (NUL-terminated, truncated to `capacity`) in `reason`.
+extern "C" BOOST_SYMBOL_EXPORT int reconplan_cuda_device_usable(int device, char* reason, int capacity) {
+  (void)device;
+  if (reason && capacity > 0) {
+    std::snprintf(reason, static_cast<std::size_t>(capacity), "%s", reconplan::cuda::kNoCudaMessage);
+  }
+  return 0;
+}
+
+#else
+
+// ------------------------------------------------------------------------------------------------
+struct DeviceState {
+  DeviceInfo info;
+  cudaStream_t stream = nullptr;
+  std::unique_ptr<DeviceScene> scene;
+  std::unique_ptr<VisibilityPass> pass;
+  std::unique_ptr<OrientationSearch> search;
+  std::unique_ptr<DeviceOrientationTables> tables;
+  VisibilityRules rules;
+  ObjectiveParams params;
+  double half_diagonal_rad = 0.0;
+  float min_uz = -1.0f, max_uz = 1.0f;  ///< elevation band of the orientation search
+
+  // observation lists and per-sample state (internal order)
+  DeviceBuffer<ObservationRay> rays;
+  DeviceBuffer<std::uint32_t> offset, count, capacity;
+  DeviceBuffer<float> h;
+  DeviceBuffer<std::uint8_t> touched;
+  std::size_t num_rays = 0;
+
+  // scratch
+  DeviceBuffer<std::uint32_t> slots, dirty, counters, group_begin, group_count, cursor;
+  DeviceBuffer<float> values, gains, grouped, grouped_scratch;
+  DeviceBuffer<DeviceCandidate> candidates;
+  DeviceBuffer<OrientationRequest> requests;
+  DeviceBuffer<OrientationResult> results;
+  DeviceBuffer<long long> sum;
+  DeviceBuffer<std::uint8_t> removed;
+  DeviceBuffer<RayGainQuery> view_rays;
+  DeviceBuffer<float> hit_rays;
+  DeviceBuffer<std::uint32_t> hits;
+
+  double objective = 0.0;
+  std::size_t num_unseen = 0;
+
+  // statistics
+  std::uint64_t candidates_evaluated = 0, candidate_ns = 0, activations = 0, deactivations = 0, update_ns = 0,
+                set_views_ns = 0, list_relocations = 0, candidate_rays = 0;
+  double setup_s = 0.0;
+
+  ~DeviceState() {
+    if (stream) cudaStreamDestroy(stream);
+  }
+  DeviceLists lists() {
+    return {rays.data(), offset.data(), count.data(), capacity.data(), scene->num_samples()};
+  }
+  ObservationListsView lists_view() { return lists().view(); }
+  void sync(const char* what) { check_cuda(cudaStreamSynchronize(stream), what); }
+  std::uint32_t read_counter(int i, const char* what) {
+    std::uint32_t v = 0;
+    check_cuda(cudaMemcpyAsync(&v, counters.data() + i, sizeof v, cudaMemcpyDeviceToHost, stream), what);
+    sync(what);
+    return v;
+  }
+  void clear_counters() {
+    check_cuda(cudaMemsetAsync(counters.data(), 0, counters.size() * sizeof(std::uint32_t), stream), "cudaMemsetAsync");
+  }
+  /// New list layout with room for each sample's count plus slack: copies the valid rays.
+  void relocate(std::uint32_t slack) {
+    const std::uint32_t n = scene->num_samples();
+    std::vector<std::uint32_t> c = count.download("reading list counts");
+    std::vector<std::uint32_t> cap(n), off(n);
+    std::uint64_t total = 0;
+    for (std::uint32_t s = 0; s < n; ++s) {
+      cap[s] = c[s] + std::max<std::uint32_t>(slack, c[s] / 4);
+      off[s] = static_cast<std::uint32_t>(total);
+      total += cap[s];
+    }
+    if (total > 0xffffffffull) throw DeviceError("cuda backend: more than 2^32 observation rays");
+    DeviceBuffer<ObservationRay> new_rays(std::max<std::uint64_t>(total, 1), "observation lists");
+    DeviceBuffer<std::uint32_t> new_offset;
+    new_offset.upload(off, "observation lists");
+    launch_relocate_lists(lists(), new_rays.data(), new_offset.data(), stream);
+    sync("relocating observation lists");
+    rays = std::move(new_rays);
+    offset = std::move(new_offset);
+    capacity.upload(cap, "observation lists");
+    ++list_relocations;
+  }
+  DeviceCandidate frustum_candidate(const ViewPose& pose, std::uint32_t view_id, bool only_open) const {
+    DeviceCandidate c{};
+    for (int a = 0; a < 3; ++a) c.position[a] = static_cast<float>(pose.position[a]);
+    c.use_frustum = 1;
+    c.view_id = view_id;
+    c.only_open = only_open ? 1u : 0u;
+    c.min_uz = -1.0f;
+    c.max_uz = 1.0f;
+    c.rotation = camera_rotation(pose);
+    return c;
+  }
+  VisibilityRules rules_now() const {
+    VisibilityRules r = rules;
+    r.h = h.data();
+    return r;
+  }
+};
+
+CudaBackend::~CudaBackend() = default;
+
+void CudaBackend::setup(const EngineScene& scene) {
+  if (!scene.proxy || !scene.samples || !scene.heuristic) {
+    throw Error("cuda backend: setup() needs a proxy, samples and a heuristic (a caller bug)");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  auto d = std::make_unique<DeviceState>();
+  d->info = open_device(device_index_);
+  if (!scene.heuristic->has_device_code()) {
+    throw DeviceError("cuda backend: the heuristic plugin has no device code (it was built without nvcc); rebuild "
+                      "reconplan with the CUDA toolkit or set `backend: cpu`");
+  }
+  const SampleSet& samples = *scene.samples;
+  if (samples.normals.size() != samples.size()) {
+    throw InputError("cuda backend: " + std::to_string(samples.size()) + " samples but " +
+                     std::to_string(samples.normals.size()) + " normals");
+  }
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const Vec3f& p = samples.positions[s];
+    const Vec3f& n = samples.normals[s];
+    if (!p.allFinite() || !n.allFinite() || std::abs(n.norm() - 1.0f) > 1e-3f) {
+      throw InputError("cuda backend: sample " + std::to_string(s) +
+                       " has a non-finite position or a normal that is not unit");
+    }
+  }
+  scene.camera.check();
+  const EngineOptions& o = scene.options;
+  if (!(o.max_observation_angle_deg > 0.0 && o.max_observation_angle_deg <= 90.0)) {
+    throw ConfigError("engine.max_observation_angle_deg = " + std::to_string(o.max_observation_angle_deg) +
+                      " must lie in (0, 90]");
+  }
+  if (!(o.objective.h_max > 0.0f) || !(o.objective.lambda >= 0.0f)) {
+    throw ConfigError("engine.h_max must be > 0 and engine.lambda >= 0");
+  }
+  if (o.histogram_subdivisions > 5) {
+    throw ConfigError("engine.histogram_subdivisions = " + std::to_string(o.histogram_subdivisions) +
+                      ": the cuda backend supports at most 5 (10242 bins)");
+  }
+  validate_mesh(*scene.proxy, "proxy mesh");
+  // A blocking stream: the synchronous copies of DeviceBuffer (legacy stream) stay ordered with it.
+  check_cuda(cudaStreamCreate(&d->stream), "creating a CUDA stream");
+
+  d->params = o.objective;
+  d->rules.max_distance_m = static_cast<float>(scene.heuristic->max_distance_m());
+  if (!(d->rules.max_distance_m > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
+  d->rules.cos_max_angle = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
+  d->rules.frustum = frustum_shape(scene.camera, o.fov_margin_deg);
+  d->rules.ray_epsilon_m = static_cast<float>(ray_epsilon_m_);
+  d->rules.h_max = o.objective.h_max;
+  d->half_diagonal_rad = frustum_half_diagonal_rad(d->rules.frustum);
+  const double lo = o.min_pitch_deg * kDeg - d->half_diagonal_rad, hi = o.max_pitch_deg * kDeg + d->half_diagonal_rad;
+  d->min_uz = lo <= -std::numbers::pi / 2 ? -1.0f : static_cast<float>(std::sin(lo));
+  d->max_uz = hi >= std::numbers::pi / 2 ? 1.0f : static_cast<float>(std::sin(hi));
+
+  OrientationSearchSettings search;
+  search.frustum = d->rules.frustum;
+  search.min_pitch_deg = o.min_pitch_deg;
+  search.max_pitch_deg = o.max_pitch_deg;
+  search.resolution_deg = o.orientation_resolution_deg;
+  search.subdivisions = o.histogram_subdivisions;
+  d->search = std::make_unique<OrientationSearch>(search);
+  d->tables = std::make_unique<DeviceOrientationTables>(*d->search);
+
+  d->scene = std::make_unique<DeviceScene>(*scene.proxy, samples);
+  d->pass = std::make_unique<VisibilityPass>(*d->scene, static_cast<std::uint32_t>(max_queries_));
+  const std::uint32_t n = d->scene->num_samples();
+  d->count.allocate(n, "observation counts");
+  d->count.fill_zero(d->stream, "observation counts");
+  d->offset.allocate(n, "observation lists");
+  d->capacity.allocate(n, "observation lists");
+  d->offset.fill_zero(d->stream, "observation lists");
+  d->capacity.fill_zero(d->stream, "observation lists");
+  d->h.allocate(n, "h(s)");
+  d->h.fill_zero(d->stream, "h(s)");
+  d->touched.allocate(n, "per-sample marks");
+  d->touched.fill_zero(d->stream, "per-sample marks");
+  d->counters.allocate(4, "counters");
+  d->sum.allocate(1, "sums");
+  d->sync("initialising the device state");
+  d->relocate(2);
+  d->setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  scene_ = scene;
+  device_ = std::move(d);
+  views_.clear();
+  refresh();
+  spdlog::info("cuda backend: {} on {}; {} samples, BVH of {} triangles ({} nodes, depth {}) built in {:.2f} s",
+               description(), describe(device_->info), n, scene.proxy->num_triangles(),
+               device_->scene->build_figures().bvh_nodes, device_->scene->build_figures().bvh_depth,
+               device_->scene->build_figures().bvh_build_s);
+}
+
+std::string CudaBackend::description() const {
+  if (!device_) return "cuda: not set up";
+  return "cuda: " + device_->info.name + " (SAH BVH, fixed-point sums)";
+}
+
+void CudaBackend::refresh() {
+  DeviceState& d = *device_;
+  d.clear_counters();
+  d.dirty.reserve_discard(d.scene->num_samples(), "dirty samples");
+  launch_collect_touched(d.lists(), d.touched.data(), d.dirty.data(), d.counters.data(), d.stream);
+  const std::uint32_t dirty = d.read_counter(0, "collecting changed samples");
+  if (dirty > 0) {
+    d.values.reserve_discard(dirty, "h of changed samples");
+    scene_.heuristic->device_sample_values(d.lists_view(), d.dirty.data(), dirty, d.values.data(), d.stream);
+    launch_scatter_values(d.dirty.data(), dirty, d.values.data(), d.h.data(), d.stream);
+  }
+  check_cuda(cudaMemsetAsync(d.sum.data(), 0, sizeof(long long), d.stream), "cudaMemsetAsync");
+  d.clear_counters();
+  launch_objective(d.h.data(), d.count.data(), d.scene->num_samples(), d.params, d.sum.data(), d.counters.data(),
+                   d.stream);
+  long long sum = 0;
+  check_cuda(cudaMemcpyAsync(&sum, d.sum.data(), sizeof sum, cudaMemcpyDeviceToHost, d.stream), "reading O");
+  d.num_unseen = d.read_counter(0, "computing the objective");
+  d.objective = static_cast<double>(sum) / kFixedPointScale;
+}
+
+void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
+  DeviceState& d = *device_;
+  if (ids.empty()) return;
+  std::vector<DeviceCandidate> cands;
+  cands.reserve(ids.size());
+  for (std::uint32_t id : ids) cands.push_back(d.frustum_candidate(views_[id].pose, id, false));
+  d.candidates.upload_async(cands, d.stream, "views to activate");
+  d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(cands.size()), d.rules_now(), d.stream,
+              [&](const VisibleGroup& g) {
+                if (g.num_queries == 0) return;
+                d.slots.reserve_discard(g.num_queries, "list slots");
+                d.clear_counters();
+                launch_reserve_slots(g.queries, g.num_queries, d.lists(), d.slots.data(), d.counters.data(),
+                                     d.stream);
+                if (d.read_counter(0, "reserving list slots")) d.relocate(2);
+                launch_write_rays(g.queries, g.num_queries, d.lists(), d.slots.data(), d.touched.data(), d.stream);
+                d.num_rays += g.num_queries;
+              });
+  for (std::uint32_t id : ids) views_[id].active = true;
+  refresh();
+}
+
+void CudaBackend::set_views(std::span<const ViewPose> poses) {
+  require_setup("set_views");
+  const auto t0 = std::chrono::steady_clock::now();
+  DeviceState& d = *device_;
+  // Empty every list (marking them touched, so that their h is recomputed as well).
+  if (!views_.empty()) {
+    const std::vector<std::uint8_t> all(views_.size(), 1);
+    d.removed.upload_async(all, d.stream, "views to remove");
+    launch_remove_views(d.lists(), d.removed.data(), static_cast<std::uint32_t>(all.size()), d.touched.data(),
+                        d.stream);
+  }
+  d.num_rays = 0;
+  views_.assign(poses.size(), ViewRecord{});
+  std::vector<std::uint32_t> ids(poses.size());
+  for (std::size_t v = 0; v < poses.size(); ++v) {
+    views_[v].pose = poses[v];
+    ids[v] = static_cast<std::uint32_t>(v);
+  }
+  if (ids.empty()) {
+    refresh();
+  } else {
+    add_rays(ids);
+  }
+  d.set_views_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::uint32_t CudaBackend::add_view(const ViewPose& pose) {
+  require_setup("add_view");
+  if (views_.size() >= kCandidateViewId - 1) throw Error("cuda backend: too many views");
+  const auto id = static_cast<std::uint32_t>(views_.size());
+  views_.push_back({pose, false});
+  add_rays({&id, 1});
+  ++device_->activations;
+  return id;
+}
+
+void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
+  require_setup("deactivate_views");
+  for (std::uint32_t id : ids) {
+    check_id(id, "deactivate_views");
+    if (!views_[id].active) throw Error("cuda backend: deactivate_views: view " + std::to_string(id) + " is not active");
+  }
+  if (ids.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  DeviceState& d = *device_;
+  std::vector<std::uint8_t> removed(views_.size(), 0);
+  for (std::uint32_t id : ids) removed[id] = 1;
+  d.removed.upload_async(removed, d.stream, "views to deactivate");
+  launch_remove_views(d.lists(), d.removed.data(), static_cast<std::uint32_t>(removed.size()), d.touched.data(),
+                      d.stream);
+  for (std::uint32_t id : ids) views_[id].active = false;
+  refresh();
+  d.deactivations += ids.size();
+  d.update_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
+  require_setup("activate_views");
+  if (ids.size() != poses.size()) {
+    throw Error("cuda backend: activate_views: " + std::to_string(ids.size()) + " ids but " +
+                std::to_string(poses.size()) + " poses");
+  }
+  for (std::uint32_t id : ids) {
+    check_id(id, "activate_views");
+    if (views_[id].active) throw Error("cuda backend: activate_views: view " + std::to_string(id) + " is already active");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
+  add_rays(ids);
+  device_->activations += ids.size();
+  device_->update_ns +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
+  require_setup("evaluate_candidates");
+  if (queries.size() != results.size()) {
+    throw Error("cuda backend: evaluate_candidates: " + std::to_string(queries.size()) + " queries but " +
+                std::to_string(results.size()) + " results");
+  }
+  for (const auto& q : queries) {
+    if (!q.position.allFinite() || !std::isfinite(q.yaw_deg) || !std::isfinite(q.pitch_deg)) {
+      throw Error("cuda backend: evaluate_candidates: a candidate has a non-finite position or orientation");
+    }
+  }
+  if (queries.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  DeviceState& d = *device_;
+  const std::size_t k = queries.size();
+  std::vector<DeviceCandidate> cands(k);
+  std::vector<OrientationRequest> requests(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const CandidateQuery& q = queries[i];
+    ViewPose pose;
+    pose.position = q.position;
+    pose.yaw_deg = q.yaw_deg;
+    pose.pitch_deg = q.pitch_deg;
+    cands[i] = d.frustum_candidate(pose, kCandidateViewId, true);
+    OrientationRequest& r = requests[i];
+    r = OrientationRequest{};
+    r.search = q.search_orientation ? 1u : 0u;
+    r.yaw_deg = static_cast<float>(q.yaw_deg);
+    r.pitch_deg = static_cast<float>(q.pitch_deg);
+    const CameraRotation rot = camera_rotation(pose);
+    for (int a = 0; a < 3; ++a) {
+      r.rotation[a] = rot.right[a];
+      r.rotation[3 + a] = rot.down[a];
+      r.rotation[6 + a] = rot.forward[a];
+    }
+    if (q.search_orientation) {
+      cands[i].use_frustum = 0;
+      cands[i].min_uz = d.min_uz;
+      cands[i].max_uz = d.max_uz;
+    }
+  }
+  d.candidates.upload_async(cands, d.stream, "candidates");
+  d.requests.upload_async(requests, d.stream, "candidates");
+  const unsigned long long rays_before = d.pass->rays_traced();
+  std::vector<OrientationResult> host_results(k);
+  std::vector<std::uint32_t> counts, begins;
+  d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(k), d.rules_now(), d.stream, [&](const VisibleGroup& g) {
+    const std::uint32_t m = g.num_candidates;
+    if (g.num_queries > 0) {
+      d.gains.reserve_discard(g.num_queries, "ray gains");
+      scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(), d.stream);
+    }
+    d.group_count.reserve_discard(m, "candidate groups");
+    d.group_count.fill_zero(d.stream, "candidate groups");
+    launch_count_per_candidate(g.candidate, g.num_queries, g.first_candidate, d.group_count.data(), d.stream);
+    counts.resize(m);
+    check_cuda(cudaMemcpyAsync(counts.data(), d.group_count.data(), m * sizeof(std::uint32_t), cudaMemcpyDeviceToHost,
+                               d.stream),
+               "reading candidate sizes");
+    d.sync("grouping candidate samples");
+    begins.resize(m);
+    std::uint32_t acc = 0;
+    for (std::uint32_t i = 0; i < m; ++i) begins[i] = acc, acc += counts[i];
+    d.group_begin.upload_async(begins, d.stream, "candidate groups");
+    d.cursor.upload_async(begins, d.stream, "candidate groups");
+    d.grouped.reserve_discard(4 * std::max<std::size_t>(acc, 1), "grouped candidate samples");
+    d.grouped_scratch.reserve_discard(4 * std::max<std::size_t>(acc, 1), "grouped candidate samples");
+    launch_group_gains(g.queries, g.candidate, d.gains.data(), g.num_queries, d.h.data(), d.count.data(), d.params,
+                       d.scene->samples(), d.candidates.data(), g.first_candidate, d.cursor.data(), d.grouped.data(),
+                       d.stream);
+    d.results.reserve_discard(m, "candidate results");
+    launch_orientation_search(d.tables->view(), d.requests.data() + g.first_candidate, m, d.group_begin.data(),
+                              d.group_count.data(), d.grouped.data(), d.grouped_scratch.data(), d.results.data(),
+                              d.stream);
+    check_cuda(cudaMemcpyAsync(host_results.data() + g.first_candidate, d.results.data(),
+                               m * sizeof(OrientationResult), cudaMemcpyDeviceToHost, d.stream),
+               "reading candidate results");
+    d.sync("searching orientations");
+  });
+  const OrientationGrid& grid = d.search->grid();
+  for (std::size_t i = 0; i < k; ++i) {
+    const OrientationResult& r = host_results[i];
+    CandidateResult& out = results[i];
+    out.pose.position = queries[i].position;
+    if (queries[i].search_orientation) {
+      out.pose.yaw_deg = grid.yaw_deg(r.yaw_index);
+      out.pose.pitch_deg = grid.pitch_deg(r.pitch_index);
+    } else {
+      out.pose.yaw_deg = wrap_yaw_deg(queries[i].yaw_deg);
+      out.pose.pitch_deg = queries[i].pitch_deg;
+    }
+    out.delta_objective = -static_cast<double>(r.gain_fixed) / kFixedPointScale;
+    out.visible_samples = r.count;
+  }
+  d.candidate_rays += d.pass->rays_traced() - rays_before;
+  d.candidates_evaluated += k;
+  d.candidate_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double CudaBackend::removal_delta(std::uint32_t id) {
+  require_setup("removal_delta");
+  check_id(id, "removal_delta");
+  if (!views_[id].active) throw Error("cuda backend: removal_delta: view " + std::to_string(id) + " is not active");
+  DeviceState& d = *device_;
+  d.view_rays.reserve_discard(d.scene->num_samples(), "the view's rays");
+  d.clear_counters();
+  launch_find_view_rays(d.lists(), id, d.view_rays.data(), d.counters.data(), d.stream);
+  const std::uint32_t n = d.read_counter(0, "finding the view's rays");
+  if (n == 0) return 0.0;
+  d.gains.reserve_discard(n, "ray gains");
+  scene_.heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), n, d.gains.data(), d.stream);
+  check_cuda(cudaMemsetAsync(d.sum.data(), 0, sizeof(long long), d.stream), "cudaMemsetAsync");
+  launch_removal_delta(d.view_rays.data(), d.gains.data(), n, d.h.data(), d.count.data(), d.params, d.sum.data(),
+                       d.stream);
+  long long sum = 0;
+  check_cuda(cudaMemcpyAsync(&sum, d.sum.data(), sizeof sum, cudaMemcpyDeviceToHost, d.stream), "reading ΔO");
+  d.sync("computing the removal delta");
+  return static_cast<double>(sum) / kFixedPointScale;
+}
+
+double CudaBackend::objective() const {
+  require_setup("objective");
+  return device_->objective;
+}
+
+EngineFigures CudaBackend::figures() const {
+  require_setup("figures");
+  DeviceState& d = *device_;
+  const std::vector<float> h = d.h.download("reading h");
+  const std::vector<std::uint32_t> counts = d.count.download("reading observation counts");
+  EngineFigures f = compute_figures(h, counts, d.params);
+  for (const auto& v : views_) f.num_active_views += v.active;
+  std::size_t rays = 0;
+  for (std::uint32_t c : counts) rays += c;
+  f.num_observation_rays = rays;
+  f.observation_bytes = d.rays.capacity() * sizeof(ObservationRay);
+  return f;
+}
+
+std::vector<float> CudaBackend::sample_values() const {
+  require_setup("sample_values");
+  const std::vector<float> h = device_->h.download("reading h");
+  std::vector<float> out(h.size());
+  for (std::uint32_t k = 0; k < h.size(); ++k) out[device_->scene->external(k)] = h[k];
+  return out;
+}
+
+std::vector<std::uint32_t> CudaBackend::observation_counts() const {
+  require_setup("observation_counts");
+  const std::vector<std::uint32_t> c = device_->count.download("reading observation counts");
+  std::vector<std::uint32_t> out(c.size());
+  for (std::uint32_t k = 0; k < c.size(); ++k) out[device_->scene->external(k)] = c[k];
+  return out;
+}
+
+std::vector<std::uint32_t> CudaBackend::visible_samples(const ViewPose& pose) {
+  require_setup("visible_samples");
+  DeviceState& d = *device_;
+  const std::vector<DeviceCandidate> cand{d.frustum_candidate(pose, kCandidateViewId, false)};
+  d.candidates.upload_async(cand, d.stream, "the pose");
+  std::vector<std::uint32_t> out;
+  d.pass->run(d.candidates.data(), 1, d.rules_now(), d.stream, [&](const VisibleGroup& g) {
+    std::vector<RayGainQuery> q(g.num_queries);
+    if (!q.empty()) {
+      check_cuda(cudaMemcpyAsync(q.data(), g.queries, q.size() * sizeof(RayGainQuery), cudaMemcpyDeviceToHost, d.stream),
+                 "reading visible samples");
+      d.sync("reading visible samples");
+    }
+    for (const RayGainQuery& r : q) out.push_back(d.scene->external(r.sample));
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void CudaBackend::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+  require_setup("intersect");
+  if (rays.size() != hits.size()) throw Error("cuda backend: intersect: rays and hits differ in length");
+  if (rays.empty()) return;
+  DeviceState& d = *device_;
+  std::vector<float> packed(8 * rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray& r = rays[i];
+    float* p = packed.data() + 8 * i;
+    p[0] = r.origin.x(), p[1] = r.origin.y(), p[2] = r.origin.z(), p[3] = r.t_min;
+    p[4] = r.direction.x(), p[5] = r.direction.y(), p[6] = r.direction.z(), p[7] = r.t_max;
+  }
+  d.hit_rays.upload_async(packed, d.stream, "rays");
+  d.hits.reserve_discard(4 * rays.size(), "hits");
+  launch_closest_hits(d.hit_rays.data(), static_cast<std::uint32_t>(rays.size()), d.scene->bvh(), d.hits.data(),
+                      d.stream);
+  std::vector<std::uint32_t> out(4 * rays.size());
+  check_cuda(cudaMemcpyAsync(out.data(), d.hits.data(), out.size() * sizeof(std::uint32_t), cudaMemcpyDeviceToHost,
+                             d.stream),
+             "reading hits");
+  d.sync("intersecting rays");
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    Hit h;
+    std::memcpy(&h.t, &out[4 * i], sizeof(float));
+    h.triangle = out[4 * i + 1];
+    std::memcpy(&h.u, &out[4 * i + 2], sizeof(float));
+    std::memcpy(&h.v, &out[4 * i + 3], sizeof(float));
+    if (!(h.t >= 0.0f)) h = Hit{};
+    hits[i] = h;
+  }
+}
+
+nlohmann::json CudaBackend::statistics() const {
+  if (!device_) return {{"available", false}};
+  const DeviceState& d = *device_;
+  nlohmann::json j;
+  j["device"] = describe(d.info);
+  j["rays_cast"] = d.pass->rays_traced();
+  j["candidate_rays"] = d.candidate_rays;
+  j["candidates_evaluated"] = d.candidates_evaluated;
+  j["candidate_seconds"] = d.candidate_ns * 1e-9;
+  j["candidates_per_second"] = d.candidate_ns ? d.candidates_evaluated / (d.candidate_ns * 1e-9) : 0.0;
+  j["activations"] = d.activations;
+  j["deactivations"] = d.deactivations;
+  j["update_seconds"] = d.update_ns * 1e-9;
+  j["set_views_seconds"] = d.set_views_ns * 1e-9;
+  j["setup_seconds"] = d.setup_s;
+  j["bvh_build_seconds"] = d.scene->build_figures().bvh_build_s;
+  j["bvh_nodes"] = d.scene->build_figures().bvh_nodes;
+  j["bvh_depth"] = d.scene->build_figures().bvh_depth;
+  j["observation_ray_bytes"] = d.rays.capacity() * sizeof(ObservationRay);
+  j["bytes_per_observation_ray"] = sizeof(ObservationRay);
+  j["list_relocations"] = d.list_relocations;
+  j["device_bytes_now"] = DeviceMemoryTally::current().load();
+  j["device_bytes_peak"] = DeviceMemoryTally::peak().load();
+  return j;
+}
+
+nlohmann::json CudaBackend::microbenchmark(const nlohmann::json& request) {
+  require_setup("microbenchmark");
+  DeviceState& d = *device_;
+  const int repetitions = std::max(1, request.value("repetitions", 1));
+  std::vector<DeviceCandidate> frusta, reach;
+  for (std::size_t v = 0; v < views_.size(); ++v) {
+    if (!views_[v].active) continue;
+    frusta.push_back(d.frustum_candidate(views_[v].pose, static_cast<std::uint32_t>(v), false));
+    DeviceCandidate r = frusta.back();
+    r.use_frustum = 0;
+    r.min_uz = d.min_uz;
+    r.max_uz = d.max_uz;
+    reach.push_back(r);
+  }
+  nlohmann::json out;
+  out["views"] = frusta.size();
+  out["device"] = describe(d.info);
+  if (frusta.empty()) return out;
+  auto time_pass = [&](const std::vector<DeviceCandidate>& cands, const char* name) {
+    d.candidates.upload_async(cands, d.stream, "benchmark candidates");
+    d.sync("uploading benchmark candidates");
+    std::vector<double> seconds;
+    unsigned long long rays = 0, visible = 0;
+    for (int rep = 0; rep <= repetitions; ++rep) {  // the first pass warms up
+      const unsigned long long before = d.pass->rays_traced();
+      visible = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(cands.size()), d.rules_now(), d.stream,
+                  [&](const VisibleGroup& g) { visible += g.num_queries; });
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rays = d.pass->rays_traced() - before;
+      if (rep > 0) seconds.push_back(s);
+    }
+    std::sort(seconds.begin(), seconds.end());
+    const double median = seconds[seconds.size() / 2];
+    out[name] = {{"rays", rays}, {"visible", visible}, {"median_seconds", median},
+                 {"rays_per_s", median > 0 ? rays / median : 0.0}};
+    return median > 0 ? rays / median : 0.0;
+  };
+  // The engine's visibility of the active views (as set_views computes it) and the
+  // orientation-search workload (every sample in reach of each view position).
+  out["engine_rays_per_s"] = time_pass(frusta, "frusta");
+  out["search_rays_per_s"] = time_pass(reach, "reach");
+  out["repetitions"] = repetitions;
+  return out;
+}
+
+}  // namespace reconplan::cuda
+
+/// `backend: auto` asks this before choosing: 1 if device `device` is usable, else 0 with the
+/// reason (NUL-terminated, truncated to `capacity`) in `reason`.
+extern "C" BOOST_SYMBOL_EXPORT int reconplan_cuda_device_usable(int device, char* reason, int capacity) {
+  const std::string why = reconplan::cuda::device_unusable_reason(device);
+  if (reason && capacity > 0) std::snprintf(reason, static_cast<std::size_t>(capacity), "%s", why.c_str());
+  return why.empty() ? 1 : 0;
+}
+
+#endif
+
+RECONPLAN_EXPORT_PLUGIN(reconplan::Backend, reconplan::cuda::CudaBackend, "cuda",
+                        "Reconstructability engine on an NVIDIA GPU: SAH BVH visibility, device observation lists")

@@ -1,0 +1,74 @@
+#pragma once
+// The `cuda` backend: the reconstructability engine on an NVIDIA GPU, with the same semantics as
+// the `cpu` backend (visibility rules, orientation search, ΔO) so that a config switches between
+// them with `backend: cuda` alone.
+//
+// The host only schedules. On the device live: the proxy's SAH BVH (built on the CPU), the
+// samples in Morton order with clusters of 32, the observation lists (ObservationListsView layout
+// with slack, rays added and removed in place), h(s), the objective, and the orientation search.
+// A batch of candidates runs as: cull (candidate, cluster) pairs → one warp per pair traces the
+// visibility rays → the heuristic's device_ray_gains → gains grouped per candidate → one block per
+// candidate searches the orientation (histogram, convolution, refinement) and sums ΔO exactly.
+// Sums are 64-bit fixed point, so results do not depend on thread timing.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reconplan/config/parameters.h"
+#include "reconplan/engine/backend.h"
+
+namespace reconplan::cuda {
+
+struct DeviceState;  // everything on the device (cuda_backend.cpp), absent in builds without CUDA
+
+class CudaBackend final : public Backend {
+ public:
+  static ParameterSchema schema();
+  explicit CudaBackend(const ParameterSet& params);
+  ~CudaBackend() override;
+
+  void setup(const EngineScene& scene) override;
+  std::string description() const override;
+
+  void set_views(std::span<const ViewPose> views) override;
+  std::uint32_t add_view(const ViewPose& pose) override;
+  std::size_t num_views() const override { return views_.size(); }
+  ViewPose view(std::uint32_t id) const override;
+  bool is_active(std::uint32_t id) const override;
+  void deactivate_views(std::span<const std::uint32_t> ids) override;
+  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
+
+  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
+  double removal_delta(std::uint32_t id) override;
+
+  double objective() const override;
+  EngineFigures figures() const override;
+  std::vector<float> sample_values() const override;
+  std::vector<std::uint32_t> observation_counts() const override;
+  std::vector<std::uint32_t> visible_samples(const ViewPose& pose) override;
+  void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
+  nlohmann::json statistics() const override;
+  nlohmann::json microbenchmark(const nlohmann::json& request) override;
+
+ private:
+  struct ViewRecord {
+    ViewPose pose;
+    bool active = false;
+  };
+  void require_setup(const char* what) const;
+  void check_id(std::uint32_t id, const char* what) const;
+  /// Traces the views' frusta and adds their rays to the lists (views become active).
+  void add_rays(std::span<const std::uint32_t> ids);
+  /// After lists changed: sorts touched lists, recomputes their h, the objective and |U|.
+  void refresh();
+
+  int device_index_;
+  double ray_epsilon_m_;
+  std::int64_t max_queries_;
+  std::unique_ptr<DeviceState> device_;
+  std::vector<ViewRecord> views_;
+  EngineScene scene_;
+};
+
+}  // namespace reconplan::cuda

@@ -1,0 +1,58 @@
+#pragma once
+// Plain structures shared by the host side of the cuda backend and its kernels. Host code can
+// include this without CUDA (float4 and friends come from the CUDA headers only in .cu files, so
+// the device arrays are typed here as float pointers with the layout documented).
+#include <cstdint>
+
+#include "reconplan/engine/frustum.h"
+#include "reconplan/engine/objective.h"
+
+namespace reconplan::cuda {
+
+/// The per-sample visibility rules, as the cpu backend applies them (cpu_backend.cpp).
+struct VisibilityRules {
+  float max_distance_m = 50.0f;      ///< d_max: samples farther away are not visible
+  float cos_max_angle = 0.0872f;     ///< cos(max_observation_angle): a sample faces a camera above it
+  FrustumShape frustum;              ///< reduced by fov_margin_deg
+  float ray_epsilon_m = 0.02f;       ///< occlusion segments camera → sample stop this short of it
+  const float* h = nullptr;          ///< per-sample h (internal order), for `only_open` candidates
+  float h_max = 3.0f;
+};
+
+/// A camera position to test: against its frustum, or (orientation search) against the band of
+/// directions that some frustum within the gimbal's pitch range can contain.
+struct DeviceCandidate {
+  float position[3];
+  std::uint32_t use_frustum;   ///< 1: `rotation`'s frustum; 0: the elevation band [min_uz, max_uz]
+  std::uint32_t view_id;       ///< written into the observation rays (kCandidateViewId for candidates)
+  std::uint32_t only_open;     ///< 1: skip samples with h >= h_max (their gain is 0 whatever happens)
+  float min_uz, max_uz;        ///< band of z of the unit direction camera → sample
+  CameraRotation rotation;
+};
+
+/// View id of the rays of a candidate that is not (yet) a view: pairs with every ray of a list.
+constexpr std::uint32_t kCandidateViewId = 0xffffffffu;
+
+/// A (candidate, cluster) pair that passed the box culling; processed by one warp.
+struct WorkItem {
+  std::uint32_t candidate;
+  std::uint32_t cluster;
+};
+
+/// Device arrays of the samples in internal (Morton) order and of their clusters. position and
+/// normal hold 4 floats per sample (w unused); cluster_lo / cluster_hi hold 4 floats per cluster,
+/// with the first sample (lo.w) and the count (hi.w) stored as uint32 bits.
+struct DeviceSampleView {
+  const float* position = nullptr;
+  const float* normal = nullptr;
+  std::uint32_t num_samples = 0;
+  const float* cluster_lo = nullptr;
+  const float* cluster_hi = nullptr;
+  std::uint32_t num_clusters = 0;
+};
+
+/// ΔO sums are accumulated in 64-bit fixed point (integer addition is associative, so results do
+/// not depend on the order in which threads add): 2^-32 resolution, range ±2·10^9.
+constexpr double kFixedPointScale = 4294967296.0;
+
+}  // namespace reconplan::cuda

@@ -1,0 +1,283 @@
+#include "engine_kernels.h"
+
+#include "cuda_check.h"
+
+namespace reconplan::cuda {
+namespace {
+
+constexpr unsigned kThreads = 256;
+constexpr unsigned kFullMask = 0xffffffffu;
+
+unsigned blocks_for(std::uint32_t n) { return (n + kThreads - 1) / kThreads; }
+
+__device__ __forceinline__ long long to_fixed(double v) { return __double2ll_rn(v * kFixedPointScale); }
+
+/// Block-wide sum of one 64-bit value per thread, added to *out by thread 0.
+__device__ void block_add(long long v, long long* out) {
+  __shared__ long long partial[kThreads / 32];
+  for (int o = 16; o > 0; o >>= 1) v += __shfl_down_sync(kFullMask, v, o);
+  if ((threadIdx.x & 31) == 0) partial[threadIdx.x >> 5] = v;
+  __syncthreads();
+  if (threadIdx.x < 32) {
+    v = threadIdx.x < blockDim.x / 32 ? partial[threadIdx.x] : 0;
+    for (int o = 16; o > 0; o >>= 1) v += __shfl_down_sync(kFullMask, v, o);
+    if (threadIdx.x == 0 && v != 0)
+      atomicAdd(reinterpret_cast<unsigned long long*>(out), static_cast<unsigned long long>(v));
+  }
+}
+
+__global__ void reserve_slots_kernel(const RayGainQuery* __restrict__ q, std::uint32_t n, DeviceLists lists,
+                                     std::uint32_t* __restrict__ slot, std::uint32_t* overflow) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const std::uint32_t s = q[i].sample;
+  const std::uint32_t k = atomicAdd(lists.count + s, 1u);
+  slot[i] = k;
+  if (k >= lists.capacity[s]) *overflow = 1u;
+}
+
+__global__ void relocate_lists_kernel(DeviceLists old_lists, ObservationRay* __restrict__ new_rays,
+                                      const std::uint32_t* __restrict__ new_offset) {
+  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
+  if (s >= old_lists.num_samples) return;
+  const std::uint32_t n = min(old_lists.count[s], old_lists.capacity[s]);
+  const ObservationRay* from = old_lists.rays + old_lists.offset[s];
+  ObservationRay* to = new_rays + new_offset[s];
+  for (std::uint32_t k = 0; k < n; ++k) to[k] = from[k];
+}
+
+__global__ void write_rays_kernel(const RayGainQuery* __restrict__ q, std::uint32_t n, DeviceLists lists,
+                                  const std::uint32_t* __restrict__ slot, std::uint8_t* __restrict__ touched) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const std::uint32_t s = q[i].sample;
+  lists.rays[lists.offset[s] + slot[i]] = q[i].ray;
+  touched[s] = 1;
+}
+
+__global__ void remove_views_kernel(DeviceLists lists, const std::uint8_t* __restrict__ removed,
+                                    std::uint32_t num_views, std::uint8_t* __restrict__ touched) {
+  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
+  if (s >= lists.num_samples) return;
+  ObservationRay* r = lists.rays + lists.offset[s];
+  const std::uint32_t n = lists.count[s];
+  std::uint32_t kept = 0;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const ObservationRay ray = r[k];
+    const bool drop = ray.view < num_views && removed[ray.view];
+    if (!drop) r[kept++] = ray;
+  }
+  if (kept != n) {
+    lists.count[s] = kept;
+    touched[s] = 1;
+  }
+}
+
+__global__ void collect_touched_kernel(DeviceLists lists, std::uint8_t* __restrict__ touched,
+                                       std::uint32_t* __restrict__ dirty, std::uint32_t* dirty_count) {
+  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
+  const bool mine = s < lists.num_samples && touched[s];
+  if (mine) {
+    touched[s] = 0;
+    ObservationRay* r = lists.rays + lists.offset[s];
+    const std::uint32_t n = lists.count[s];
+    for (std::uint32_t i = 1; i < n; ++i) {  // insertion sort: lists are short and nearly sorted
+      const ObservationRay key = r[i];
+      std::uint32_t j = i;
+      while (j > 0 && r[j - 1].view > key.view) {
+        r[j] = r[j - 1];
+        --j;
+      }
+      r[j] = key;
+    }
+  }
+  const unsigned mask = __ballot_sync(kFullMask, mine);
+  if (mask == 0) return;
+  const int lane = threadIdx.x & 31, leader = __ffs(mask) - 1;
+  std::uint32_t base = 0;
+  if (lane == leader) base = atomicAdd(dirty_count, static_cast<std::uint32_t>(__popc(mask)));
+  base = __shfl_sync(kFullMask, base, leader);
+  if (mine) dirty[base + __popc(mask & ((1u << lane) - 1u))] = s;
+}
+
+__global__ void scatter_values_kernel(const std::uint32_t* __restrict__ dirty, std::uint32_t n,
+                                      const float* __restrict__ values, float* __restrict__ h) {
+  const std::uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k < n) h[dirty[k]] = values[k];
+}
+
+__global__ void objective_kernel(const float* __restrict__ h, const std::uint32_t* __restrict__ count,
+                                 std::uint32_t n, ObjectiveParams params, long long* sum, std::uint32_t* unseen) {
+  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
+  long long v = 0;
+  bool empty = false;
+  if (s < n) {
+    v = to_fixed(sample_cost(h[s], count[s], params));
+    empty = count[s] == 0;
+  }
+  const unsigned mask = __ballot_sync(kFullMask, empty);
+  if ((threadIdx.x & 31) == 0 && mask) atomicAdd(unseen, static_cast<std::uint32_t>(__popc(mask)));
+  block_add(v, sum);
+}
+
+__global__ void count_per_candidate_kernel(const std::uint32_t* __restrict__ candidate, std::uint32_t n,
+                                           std::uint32_t first, std::uint32_t* __restrict__ counts) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) atomicAdd(counts + (candidate[i] - first), 1u);
+}
+
+__global__ void group_gains_kernel(const RayGainQuery* __restrict__ q, const std::uint32_t* __restrict__ candidate,
+                                   const float* __restrict__ delta_h, std::uint32_t n, const float* __restrict__ h,
+                                   const std::uint32_t* __restrict__ count, ObjectiveParams params,
+                                   DeviceSampleView samples, const DeviceCandidate* __restrict__ candidates,
+                                   std::uint32_t first, std::uint32_t* __restrict__ cursor, float4* __restrict__ grouped) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const std::uint32_t s = q[i].sample, k = candidate[i];
+  const unsigned c = count[s];
+  const float hs = h[s];
+  // As the cpu backend: the cost before minus the cost with the candidate's ray added.
+  const float g = sample_cost(hs, c, params) - sample_cost(hs + delta_h[i], c + 1, params);
+  const float4 p = __ldg(reinterpret_cast<const float4*>(samples.position) + s);
+  const DeviceCandidate& cand = candidates[k];
+  const float inv = 1.0f / q[i].ray.distance_m;
+  const float4 out = make_float4((p.x - cand.position[0]) * inv, (p.y - cand.position[1]) * inv,
+                                 (p.z - cand.position[2]) * inv, g);
+  grouped[atomicAdd(cursor + (k - first), 1u)] = out;
+}
+
+__global__ void find_view_rays_kernel(DeviceLists lists, std::uint32_t view, RayGainQuery* __restrict__ out,
+                                      std::uint32_t* counter) {
+  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
+  bool found = false;
+  ObservationRay ray{};
+  if (s < lists.num_samples) {
+    const ObservationRay* r = lists.rays + lists.offset[s];
+    for (std::uint32_t k = 0, n = lists.count[s]; k < n; ++k) {
+      if (r[k].view == view) {
+        ray = r[k];
+        found = true;
+        break;
+      }
+    }
+  }
+  const unsigned mask = __ballot_sync(kFullMask, found);
+  if (mask == 0) return;
+  const int lane = threadIdx.x & 31, leader = __ffs(mask) - 1;
+  std::uint32_t base = 0;
+  if (lane == leader) base = atomicAdd(counter, static_cast<std::uint32_t>(__popc(mask)));
+  base = __shfl_sync(kFullMask, base, leader);
+  if (found) out[base + __popc(mask & ((1u << lane) - 1u))] = RayGainQuery{s, ray};
+}
+
+__global__ void removal_delta_kernel(const RayGainQuery* __restrict__ q, const float* __restrict__ delta_h,
+                                     std::uint32_t n, const float* __restrict__ h, const std::uint32_t* __restrict__ count,
+                                     ObjectiveParams params, long long* sum) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  long long v = 0;
+  if (i < n) {
+    const std::uint32_t s = q[i].sample;
+    const unsigned c = count[s];
+    const float after = fmaxf(0.0f, h[s] - delta_h[i]);
+    v = to_fixed(double(sample_cost(after, c - 1, params)) - double(sample_cost(h[s], c, params)));
+  }
+  block_add(v, sum);
+}
+
+__global__ void probe_kernel(std::uint32_t* out) { *out = 0x5eedu; }
+
+}  // namespace
+
+void launch_device_probe() {
+  std::uint32_t* d = static_cast<std::uint32_t*>(device_allocate(sizeof(std::uint32_t), "the device probe"));
+  probe_kernel<<<1, 1>>>(d);
+  cudaError_t error = cudaGetLastError();
+  std::uint32_t value = 0;
+  if (error == cudaSuccess) error = cudaMemcpy(&value, d, sizeof value, cudaMemcpyDeviceToHost);
+  cudaFree(d);
+  check_cuda(error, "running a probe kernel");
+  if (value != 0x5eedu) check_cuda(cudaErrorLaunchFailure, "running a probe kernel");
+}
+
+void launch_reserve_slots(const RayGainQuery* queries, std::uint32_t n, DeviceLists lists, std::uint32_t* slot,
+                          std::uint32_t* overflow, cudaStream_t stream) {
+  if (!n) return;
+  reserve_slots_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, n, lists, slot, overflow);
+  check_launch("reserve_slots_kernel");
+}
+
+void launch_relocate_lists(DeviceLists old_lists, ObservationRay* new_rays, const std::uint32_t* new_offset,
+                           cudaStream_t stream) {
+  if (!old_lists.num_samples) return;
+  relocate_lists_kernel<<<blocks_for(old_lists.num_samples), kThreads, 0, stream>>>(old_lists, new_rays, new_offset);
+  check_launch("relocate_lists_kernel");
+}
+
+void launch_write_rays(const RayGainQuery* queries, std::uint32_t n, DeviceLists lists, const std::uint32_t* slot,
+                       std::uint8_t* touched, cudaStream_t stream) {
+  if (!n) return;
+  write_rays_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, n, lists, slot, touched);
+  check_launch("write_rays_kernel");
+}
+
+void launch_remove_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
+                         std::uint8_t* touched, cudaStream_t stream) {
+  if (!lists.num_samples) return;
+  remove_views_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, removed, num_views, touched);
+  check_launch("remove_views_kernel");
+}
+
+void launch_collect_touched(DeviceLists lists, std::uint8_t* touched, std::uint32_t* dirty,
+                            std::uint32_t* dirty_count, cudaStream_t stream) {
+  if (!lists.num_samples) return;
+  collect_touched_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, touched, dirty, dirty_count);
+  check_launch("collect_touched_kernel");
+}
+
+void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const float* values, float* h,
+                           cudaStream_t stream) {
+  if (!n) return;
+  scatter_values_kernel<<<blocks_for(n), kThreads, 0, stream>>>(dirty, n, values, h);
+  check_launch("scatter_values_kernel");
+}
+
+void launch_objective(const float* h, const std::uint32_t* count, std::uint32_t n, ObjectiveParams params,
+                      long long* sum, std::uint32_t* unseen, cudaStream_t stream) {
+  if (!n) return;
+  objective_kernel<<<blocks_for(n), kThreads, 0, stream>>>(h, count, n, params, sum, unseen);
+  check_launch("objective_kernel");
+}
+
+void launch_count_per_candidate(const std::uint32_t* candidate, std::uint32_t n, std::uint32_t first,
+                                std::uint32_t* counts, cudaStream_t stream) {
+  if (!n) return;
+  count_per_candidate_kernel<<<blocks_for(n), kThreads, 0, stream>>>(candidate, n, first, counts);
+  check_launch("count_per_candidate_kernel");
+}
+
+void launch_group_gains(const RayGainQuery* queries, const std::uint32_t* candidate, const float* delta_h,
+                        std::uint32_t n, const float* h, const std::uint32_t* count, ObjectiveParams params,
+                        DeviceSampleView samples, const DeviceCandidate* candidates, std::uint32_t first,
+                        std::uint32_t* cursor, float* grouped, cudaStream_t stream) {
+  if (!n) return;
+  group_gains_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, candidate, delta_h, n, h, count, params,
+                                                             samples, candidates, first, cursor,
+                                                             reinterpret_cast<float4*>(grouped));
+  check_launch("group_gains_kernel");
+}
+
+void launch_find_view_rays(DeviceLists lists, std::uint32_t view, RayGainQuery* out, std::uint32_t* counter,
+                           cudaStream_t stream) {
+  if (!lists.num_samples) return;
+  find_view_rays_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, view, out, counter);
+  check_launch("find_view_rays_kernel");
+}
+
+void launch_removal_delta(const RayGainQuery* queries, const float* delta_h, std::uint32_t n, const float* h,
+                          const std::uint32_t* count, ObjectiveParams params, long long* sum, cudaStream_t stream) {
+  if (!n) return;
+  removal_delta_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, delta_h, n, h, count, params, sum);
+  check_launch("removal_delta_kernel");
+}
+
+}  // namespace reconplan::cuda
