@@ -57,7 +57,8 @@ struct CandidateQuery {
 struct CandidateResult {
   ViewPose pose;                     ///< the orientation chosen (or given)
   double delta_objective = 0.0;      ///< O(after activating a view at pose) − O(now); < 0 is better
-  std::uint32_t visible_samples = 0; ///< samples in the real frustum, facing, unoccluded, ≤ d_max
+  std::uint32_t visible_samples = 0; ///< samples in the real frustum, facing, unoccluded, ≤ d_max,
+                                     ///< that can still gain (h < h_max; others are never ray-cast)
 };
 
 /// Summary figures of the current state (all active views).
@@ -139,6 +140,14 @@ class Backend {
   virtual void intersect(std::span<const Ray> rays, std::span<Hit> hits) const = 0;
   /// Statistics for benchmarks (rays cast, candidates evaluated, timings). Free-form.
   virtual nlohmann::json statistics() const { return nlohmann::json::object(); }
+  /// Optional micro-benchmark for `reconplan bench-engine`: a backend may time its own visibility
+  /// pipeline against its raw ray-casting primitive on the same rays over the active views
+  /// (e.g. {"engine_rays_per_s": .., "raw_rays_per_s": .., "rays": ..}). `request` may carry
+  /// settings such as {"repetitions": 3}. The default reports nothing.
+  virtual nlohmann::json microbenchmark(const nlohmann::json& request) {
+    (void)request;
+    return nlohmann::json::object();
+  }
 };
 
 }  // namespace reconplan

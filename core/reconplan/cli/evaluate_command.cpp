@@ -1,0 +1,131 @@
+// `reconplan evaluate`: the engine's figures for a view set on a scene — |U|, the distribution of
+// h, the fractions with h >= h_max and h >= 1 and O — printed and written to summary.json, with
+// the samples as a PLY coloured by h (Fig. 10) and a histogram of h as SVG.
+//
+// The view set is a pose file (CSV or JSON, columns in reconplan/io/view_io.h) or, without
+// --views, the initial network of the config's `initial_views` section (nadir grid, oblique grid
+// or uniform; --pattern, --count and --altitude override it).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "reconplan/cli/command.h"
+#include "reconplan/cli/common.h"
+#include "reconplan/io/view_io.h"
+#include "reconplan/pipeline/camera_section.h"
+#include "reconplan/planning/engine_session.h"
+#include "reconplan/planning/evaluation_report.h"
+#include "reconplan/planning/initial_views_config.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan::cli {
+namespace {
+
+struct EvaluateOptions {
+  ConfigOptions config;
+  std::string scene;       ///< preset name or mesh path
+  std::string views;       ///< pose file
+  std::string pattern;
+  long long count = -1;
+  double altitude_m = 0.0;
+  std::string output;
+};
+
+void add_scene_and_network_overrides(const EvaluateOptions& o, std::vector<std::string>& sets) {
+  if (!o.scene.empty()) {
+    const std::filesystem::path p(o.scene);
+    const bool is_file = p.has_extension() || std::filesystem::exists(p);
+    sets.push_back(is_file ? "scene.mesh=\"" + std::filesystem::absolute(p).string() + "\"" : "scene.preset=" + o.scene);
+  }
+  if (!o.pattern.empty()) sets.push_back("initial_views.pattern=" + o.pattern);
+  if (o.count >= 0) sets.push_back("initial_views.count=" + std::to_string(o.count));
+  if (o.altitude_m > 0) sets.push_back("initial_views.altitude_m=" + std::to_string(o.altitude_m));
+}
+
+const ConfigNode& section(const ConfigNode& root, const char* key) {
+  static const ConfigNode kNull;
+  const ConfigNode* n = root.find(key);
+  return n ? *n : kNull;
+}
+
+int run_evaluate(EvaluateOptions o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  add_scene_and_network_overrides(o, o.config.overrides);
+  const ConfigNode root = load_config_from_options(o.config);
+  const std::filesystem::path out_dir =
+      !o.output.empty() ? std::filesystem::path(o.output)
+                        : std::filesystem::path(root.has("output_dir") ? root.at("output_dir").as_string() : "out") /
+                              "evaluate";
+  const PluginRegistry registry = discover_plugins(o.config, root);
+  const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
+  auto session = make_engine_session(scene_mesh_from_config(root), camera, root, registry);
+
+  std::vector<ViewPose> views;
+  nlohmann::json view_source;
+  if (!o.views.empty()) {
+    views = read_views(o.views);
+    view_source = {{"file", o.views}};
+  } else {
+    const ParameterSet p = bind_parameters(initial_views_schema(), section(root, "initial_views"), "initial_views");
+    const InitialNetwork net = make_initial_views(p, session->area(), camera);
+    views = net.views;
+    view_source = p.to_json();
+  }
+  if (views.empty()) throw InputError("evaluate: the view set is empty");
+  view_source["count"] = views.size();
+
+  const auto t1 = std::chrono::steady_clock::now();
+  session->backend->set_views(views);
+  const double set_views_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  const EngineFigures figures = session->backend->figures();
+  const std::vector<float> h = session->backend->sample_values();
+
+  const float h_max = session->options.objective.h_max;
+  nlohmann::json summary;
+  summary["command"] = "evaluate";
+  summary["config"] = describe_config_origin(o.config);
+  summary["scene"] = section(root, "scene").to_json();
+  summary["views"] = view_source;
+  summary["engine"] = session->describe();
+  summary["figures"] = to_json(figures);
+  summary["h_max"] = h_max;
+  summary["outputs"] = write_evaluation_outputs(out_dir, "", session->samples, h, h_max);
+  write_views(out_dir / "views.csv", views);
+  summary["outputs"]["views_csv"] = (out_dir / "views.csv").string();
+  summary["statistics"] = session->backend->statistics();
+  summary["seconds"] = {{"set_views", set_views_s},
+                        {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  const auto summary_path = out_dir / "summary.json";
+  std::ofstream(summary_path) << summary.dump(2) << "\n";
+  if (!std::filesystem::exists(summary_path)) throw InputError("cannot write " + summary_path.string());
+
+  std::printf("%s\n", format_figures(figures, h_max).c_str());
+  std::printf("written     %s\n", out_dir.string().c_str());
+  return 0;
+}
+
+const CommandRegistration kEvaluate{
+    "evaluate", "Figures of a view set (file or initial network) on a scene: |U|, h, O, PLY, histogram", 40,
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<EvaluateOptions>();
+      add_config_options(sub, o->config);
+      sub.add_option("--scene", o->scene, "Built-in preset name or a mesh file (sets scene.preset / scene.mesh)");
+      sub.add_option("--views", o->views, "Pose file (.csv or .json: x,y,z,yaw_deg,pitch_deg); default: initial_views")
+          ->check(CLI::ExistingFile);
+      sub.add_option("--pattern", o->pattern, "Initial network: nadir_grid, oblique_grid or uniform")
+          ->check(CLI::IsMember({"nadir_grid", "oblique_grid", "uniform"}));
+      sub.add_option("--count", o->count, "Views of the oblique_grid / uniform network (0: nadir grid's count)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--altitude", o->altitude_m, "Altitude of the initial network above ground (m)")
+          ->check(CLI::PositiveNumber);
+      sub.add_option("-o,--output", o->output, "Output directory (default: <output_dir>/evaluate)");
+      return [o] { return run_evaluate(*o); };
+    }};
+
+}  // namespace
+}  // namespace reconplan::cli

@@ -1,0 +1,565 @@
+// Backend plugin `cpu`: the reconstructability engine with Embree 3 and TBB.
+//
+// | parameter      | default | unit | meaning                                                        |
+// |----------------|---------|------|----------------------------------------------------------------|
+// | ray_epsilon_m  | 0.02    | m    | visibility segments stop this short of the sample (self-hits)   |
+// | cell_size_m    | 0       | m    | cell of the sample grid for range queries; 0: d_max / 10 (≥ 1)  |
+// | occlusion      | stream  |      | `stream`: coherent rtcOccluded1M per cell batch; `single`: rtcOccluded1 |
+#include "cpu_backend.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <spdlog/spdlog.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "reconplan/plugin/plugin.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan::cpu {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr std::uint32_t kCandidateView = 0xFFFFFFFFu;  // rays of a candidate pair with every listed ray
+constexpr std::uint32_t kChunkSamples = 2048;          // samples per parallel work item
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count());
+}
+
+}  // namespace
+
+ParameterSchema CpuBackend::schema() {
+  ParameterSchema s;
+  s.real("ray_epsilon_m", 0.02)
+      .range(0.0, 1.0)
+      .with_unit("m")
+      .describe("visibility segments stop this short of the sample so its own surface does not occlude it");
+  s.real("cell_size_m", 0.0).range(0.0, 1000.0).with_unit("m").describe("sample grid cell size; 0: d_max / 10");
+  s.text("occlusion", "stream").one_of({"stream", "single"}).describe("Embree occlusion queries: coherent streams or single rays");
+  return s;
+}
+
+CpuBackend::CpuBackend(const ParameterSet& params)
+    : ray_epsilon_m_(params.get_real("ray_epsilon_m")),
+      cell_size_m_(params.get_real("cell_size_m")),
+      single_rays_(params.get_string("occlusion") == "single") {}
+
+CpuBackend::~CpuBackend() = default;
+
+void CpuBackend::require_setup(const char* what) const {
+  if (!ready_) throw Error(std::string("cpu backend: ") + what + " called before setup() (a caller bug)");
+}
+
+void CpuBackend::check_id(std::uint32_t id, const char* what) const {
+  if (id >= views_.size()) {
+    throw Error(std::string("cpu backend: ") + what + ": view id " + std::to_string(id) + " does not exist (" +
+                std::to_string(views_.size()) + " views)");
+  }
+}
+
+void CpuBackend::setup(const EngineScene& scene) {
+  if (!scene.proxy || !scene.samples || !scene.heuristic) {
+    throw Error("cpu backend: setup() needs a proxy, samples and a heuristic (a caller bug)");
+  }
+  const SampleSet& samples = *scene.samples;
+  if (samples.normals.size() != samples.size()) {
+    throw InputError("cpu backend: " + std::to_string(samples.size()) + " samples but " +
+                     std::to_string(samples.normals.size()) + " normals");
+  }
+  if (samples.size() >= 0xFFFFFFF0u) throw InputError("cpu backend: more than 4 billion samples");
+  scene.camera.check();
+  const EngineOptions& o = scene.options;
+  if (!(o.max_observation_angle_deg > 0.0 && o.max_observation_angle_deg <= 90.0)) {
+    throw ConfigError("engine.max_observation_angle_deg = " + std::to_string(o.max_observation_angle_deg) +
+                      " must lie in (0, 90]");
+  }
+  if (!(o.objective.h_max > 0.0f) || !(o.objective.lambda >= 0.0f)) {
+    throw ConfigError("engine.h_max must be > 0 and engine.lambda >= 0");
+  }
+  if (o.threads < 0) throw ConfigError("engine.threads must be >= 0 (0 = all hardware threads)");
+  scene_ = scene;
+  objective_params_ = o.objective;
+  max_distance_ = static_cast<float>(scene.heuristic->max_distance_m());
+  if (!(max_distance_ > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
+  cos_max_observation_ = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
+  frustum_ = frustum_shape(scene.camera, o.fov_margin_deg);
+  half_diagonal_rad_ = frustum_half_diagonal_rad(frustum_);
+
+  OrientationSearchSettings search;
+  search.frustum = frustum_;
+  search.min_pitch_deg = o.min_pitch_deg;
+  search.max_pitch_deg = o.max_pitch_deg;
+  search.resolution_deg = o.orientation_resolution_deg;
+  search.subdivisions = o.histogram_subdivisions;
+  search_ = std::make_unique<OrientationSearch>(search);
+
+  arena_ = o.threads > 0 ? std::make_unique<tbb::task_arena>(o.threads) : std::make_unique<tbb::task_arena>();
+  arena_->execute([&] {
+    validate_mesh(*scene.proxy, "proxy mesh");
+    embree_ = std::make_unique<EmbreeScene>(*scene.proxy);
+    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, max_distance_ / 10.0);
+    grid_ = std::make_unique<SampleGrid>(samples.positions, static_cast<float>(cell));
+  });
+
+  const std::size_t n = samples.size();
+  px_.resize(n), py_.resize(n), pz_.resize(n), nx_.resize(n), ny_.resize(n), nz_.resize(n);
+  external_of_ = grid_->sorted_ids();
+  cell_of_.resize(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t s = external_of_[k];
+    const Vec3f& p = samples.positions[s];
+    const Vec3f& nn = samples.normals[s];
+    if (!p.allFinite() || !nn.allFinite() || std::abs(nn.norm() - 1.0f) > 1e-3f) {
+      throw InputError("cpu backend: sample " + std::to_string(s) + " has a non-finite position or a normal that is not unit");
+    }
+    px_[k] = p.x(), py_[k] = p.y(), pz_[k] = p.z();
+    nx_[k] = nn.x(), ny_[k] = nn.y(), nz_[k] = nn.z();
+    cell_of_[k] = grid_->cell_of_sorted(k);
+  }
+  ready_ = true;
+  set_views({});
+  spdlog::debug("cpu backend: {} samples in {} cells of {:.2f} m, d_max {:.1f} m", n, grid_->num_cells(),
+                grid_->cell_size(), max_distance_);
+}
+
+std::string CpuBackend::description() const {
+  const int threads = arena_ ? arena_->max_concurrency() : tbb::this_task_arena::max_concurrency();
+  return "cpu: Embree " + (embree_ ? embree_->version() : std::string("3")) + " (robust, " +
+         (single_rays_ ? "single rays" : "coherent streams") + "), " + std::to_string(threads) + " threads";
+}
+
+CpuBackend::Filter CpuBackend::frustum_filter(const ViewPose& pose) const {
+  Filter f;
+  f.centre = pose.position.cast<float>();
+  f.shape = Filter::Shape::Frustum;
+  f.rotation = camera_rotation(pose);
+  for (int a = 0; a < 3; ++a) f.axis[a] = f.rotation.forward[a];
+  f.cos_cone = static_cast<float>(std::cos(half_diagonal_rad_));
+  return f;
+}
+
+std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vector<RTCRay>* rays_out) const {
+  std::vector<std::uint32_t> cells;
+  grid_->cells_in_ball(f.centre, max_distance_, cells);
+  // Cell culling: a cell can only hold visible samples if its bounding sphere meets the cone.
+  const bool cone_cull = f.shape != Filter::Shape::ElevationBand && f.cos_cone > -1.0f;
+  const double cone_angle = std::acos(std::clamp(double(f.cos_cone), -1.0, 1.0));
+  std::vector<std::uint32_t> kept;
+  kept.reserve(cells.size());
+  for (std::uint32_t c : cells) {
+    if (f.only_open && open_in_cell_[c] == 0) continue;
+    if (cone_cull) {
+      const Box3f& box = grid_->cell_box(c);
+      const Vec3f d = box.center() - f.centre;
+      const double dist = d.norm(), radius = 0.5 * box.diagonal().norm();
+      if (dist > radius) {
+        const double cosang = (d.x() * f.axis[0] + d.y() * f.axis[1] + d.z() * f.axis[2]) / dist;
+        const double ang = std::acos(std::clamp(cosang, -1.0, 1.0));
+        if (ang - std::asin(std::min(1.0, radius / dist)) > cone_angle) continue;
+      }
+    }
+    kept.push_back(c);
+  }
+  // Chunks of consecutive cells with about kChunkSamples samples each.
+  std::vector<std::uint32_t> chunk_begin;
+  std::uint32_t acc = kChunkSamples;
+  for (std::uint32_t i = 0; i < kept.size(); ++i) {
+    if (acc >= kChunkSamples) chunk_begin.push_back(i), acc = 0;
+    acc += grid_->cell_end(kept[i]) - grid_->cell_begin(kept[i]);
+  }
+  chunk_begin.push_back(static_cast<std::uint32_t>(kept.size()));
+  const std::size_t num_chunks = chunk_begin.size() - 1;
+  std::vector<std::vector<std::uint32_t>> found(num_chunks);
+  std::vector<std::vector<RTCRay>> found_rays(rays_out ? num_chunks : 0);
+  std::atomic<std::uint64_t> cast{0};
+  const float r2 = max_distance_ * max_distance_;
+  const float eps = static_cast<float>(ray_epsilon_m_);
+  const float centre[3] = {f.centre.x(), f.centre.y(), f.centre.z()};
+  const bool open_only = f.only_open;
+  const float h_max = objective_params_.h_max;
+
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, num_chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::uint32_t> ids;
+    std::vector<RTCRay> rays;
+    for (std::size_t chunk = r.begin(); chunk < r.end(); ++chunk) {
+      ids.clear();
+      rays.clear();
+      for (std::uint32_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
+        const std::uint32_t c = kept[i];
+        for (std::uint32_t s = grid_->cell_begin(c); s < grid_->cell_end(c); ++s) {
+          if (open_only && !(h_[s] < h_max)) continue;
+          const float vx = px_[s] - centre[0], vy = py_[s] - centre[1], vz = pz_[s] - centre[2];
+          const float d2 = vx * vx + vy * vy + vz * vz;
+          if (d2 > r2 || d2 <= 0.0f) continue;
+          const float d = std::sqrt(d2);
+          // Facing: the angle between the normal and the direction to the camera is small enough.
+          if (-(nx_[s] * vx + ny_[s] * vy + nz_[s] * vz) <= cos_max_observation_ * d) continue;
+          switch (f.shape) {
+            case Filter::Shape::Frustum: {
+              float cx, cy, cz;
+              f.rotation.apply(vx, vy, vz, &cx, &cy, &cz);
+              if (!in_frustum(cx, cy, cz, frustum_)) continue;
+              break;
+            }
+            case Filter::Shape::Cone:
+              if (vx * f.axis[0] + vy * f.axis[1] + vz * f.axis[2] < f.cos_cone * d) continue;
+              break;
+            case Filter::Shape::ElevationBand:
+              if (vz < f.min_uz * d || vz > f.max_uz * d) continue;
+              break;
+          }
+          const float p[3] = {px_[s], py_[s], pz_[s]};
+          RTCRay ray;
+          make_segment_ray(centre, p, eps, ray);
+          ids.push_back(s);
+          rays.push_back(ray);
+        }
+      }
+      if (!rays.empty()) {
+        if (single_rays_) {
+          embree_->occluded_single(rays.data(), rays.size());
+        } else {
+          embree_->occluded_stream(rays.data(), rays.size());
+        }
+      }
+      cast.fetch_add(rays.size(), std::memory_order_relaxed);
+      auto& out = found[chunk];
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        if (!ray_occluded(rays[k])) out.push_back(ids[k]);
+      }
+      if (rays_out) {
+        // The benchmark wants the rays as cast: reset tfar, which the query overwrote.
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+          const float p[3] = {px_[ids[k]], py_[ids[k]], pz_[ids[k]]};
+          make_segment_ray(centre, p, eps, rays[k]);
+        }
+        found_rays[chunk] = rays;
+      }
+    }
+  });
+  rays_cast_.fetch_add(cast.load(), std::memory_order_relaxed);
+  std::size_t total = 0;
+  for (const auto& v : found) total += v.size();
+  std::vector<std::uint32_t> out;
+  out.reserve(total);
+  for (const auto& v : found) out.insert(out.end(), v.begin(), v.end());
+  if (rays_out) {
+    for (const auto& v : found_rays) rays_out->insert(rays_out->end(), v.begin(), v.end());
+  }
+  return out;
+}
+
+std::vector<ObservationRay> CpuBackend::observation_rays(const Vec3d& position, std::span<const std::uint32_t> samples,
+                                                         std::uint32_t view_id) const {
+  std::vector<ObservationRay> rays(samples.size());
+  const float c[3] = {static_cast<float>(position.x()), static_cast<float>(position.y()),
+                      static_cast<float>(position.z())};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const std::uint32_t s = samples[k];
+      const float p[3] = {px_[s], py_[s], pz_[s]}, n[3] = {nx_[s], ny_[s], nz_[s]};
+      rays[k] = make_observation_ray(p, n, c, view_id);
+    }
+  });
+  return rays;
+}
+
+std::vector<double> CpuBackend::costs(std::span<const std::uint32_t> samples) const {
+  std::vector<double> out(samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    out[k] = sample_cost(h_[samples[k]], store_.count(samples[k]), objective_params_);
+  }
+  return out;
+}
+
+void CpuBackend::refresh_samples(std::span<const std::uint32_t> samples, const std::vector<double>& old_cost) {
+  if (samples.empty()) return;  // (an empty list would mean "all samples" to the heuristic)
+  std::vector<float> h_new(samples.size());
+  scene_.heuristic->sample_values(store_.view(), samples, h_new);
+  const float h_max = objective_params_.h_max;
+  double delta = 0.0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::uint32_t s = samples[k];
+    const bool was_open = h_[s] < h_max;
+    h_[s] = h_new[k];
+    const bool open = h_[s] < h_max;
+    if (was_open != open) open ? ++open_in_cell_[cell_of_[s]] : --open_in_cell_[cell_of_[s]];
+    delta += sample_cost(h_[s], store_.count(s), objective_params_) - old_cost[k];
+  }
+  objective_ += delta;
+}
+
+void CpuBackend::set_views(std::span<const ViewPose> poses) {
+  require_setup("set_views");
+  const auto t0 = now_ns();
+  const std::size_t n = px_.size();
+  std::vector<std::vector<std::uint32_t>> samples_of_view(poses.size());
+  std::vector<std::vector<ObservationRay>> rays_of_view(poses.size());
+  arena_->execute([&] {
+    tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t v) {
+      samples_of_view[v] = gather_visible(frustum_filter(poses[v]));
+      rays_of_view[v] = observation_rays(poses[v].position, samples_of_view[v], static_cast<std::uint32_t>(v));
+    });
+    store_.build(static_cast<std::uint32_t>(n), samples_of_view, rays_of_view);
+    rays_of_view.clear();
+    h_.assign(n, 0.0f);
+    scene_.heuristic->sample_values(store_.view(), {}, h_);
+  });
+  views_.clear();
+  views_.resize(poses.size());
+  for (std::size_t v = 0; v < poses.size(); ++v) {
+    views_[v].pose = poses[v];
+    views_[v].active = true;
+    views_[v].samples = std::move(samples_of_view[v]);
+  }
+  objective_ = 0.0;
+  num_unseen_ = 0;
+  open_in_cell_.assign(grid_->num_cells(), 0);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    objective_ += sample_cost(h_[s], store_.count(s), objective_params_);
+    num_unseen_ += store_.count(s) == 0;
+    if (h_[s] < objective_params_.h_max) ++open_in_cell_[cell_of_[s]];
+  }
+  build_ns_ += now_ns() - t0;
+}
+
+std::uint32_t CpuBackend::add_view(const ViewPose& pose) {
+  require_setup("add_view");
+  if (views_.size() >= kCandidateView - 1) throw Error("cpu backend: too many views");
+  const auto id = static_cast<std::uint32_t>(views_.size());
+  views_.emplace_back();
+  activate_one(id, pose);
+  return id;
+}
+
+ViewPose CpuBackend::view(std::uint32_t id) const {
+  check_id(id, "view");
+  return views_[id].pose;
+}
+
+bool CpuBackend::is_active(std::uint32_t id) const {
+  check_id(id, "is_active");
+  return views_[id].active;
+}
+
+void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
+  const auto t0 = now_ns();
+  ViewRecord& view = views_[id];
+  arena_->execute([&] {
+    std::vector<std::uint32_t> samples = gather_visible(frustum_filter(pose));
+    const std::vector<ObservationRay> rays = observation_rays(pose.position, samples, id);
+    const std::vector<double> old_cost = costs(samples);
+    for (std::uint32_t s : samples) num_unseen_ -= store_.count(s) == 0;
+    store_.add(samples, rays);
+    refresh_samples(samples, old_cost);
+    view.samples = std::move(samples);
+  });
+  view.pose = pose;
+  view.active = true;
+  ++activations_;
+  update_ns_ += now_ns() - t0;
+}
+
+void CpuBackend::deactivate_one(std::uint32_t id) {
+  const auto t0 = now_ns();
+  ViewRecord& view = views_[id];
+  arena_->execute([&] {
+    const std::vector<double> old_cost = costs(view.samples);
+    store_.remove(view.samples, id);
+    for (std::uint32_t s : view.samples) num_unseen_ += store_.count(s) == 0;
+    refresh_samples(view.samples, old_cost);
+  });
+  std::vector<std::uint32_t>().swap(view.samples);
+  view.active = false;
+  ++deactivations_;
+  update_ns_ += now_ns() - t0;
+}
+
+void CpuBackend::deactivate_views(std::span<const std::uint32_t> ids) {
+  require_setup("deactivate_views");
+  for (std::uint32_t id : ids) {
+    check_id(id, "deactivate_views");
+    if (!views_[id].active) throw Error("cpu backend: deactivate_views: view " + std::to_string(id) + " is not active");
+  }
+  for (std::uint32_t id : ids) deactivate_one(id);
+}
+
+void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
+  require_setup("activate_views");
+  if (ids.size() != poses.size()) {
+    throw Error("cpu backend: activate_views: " + std::to_string(ids.size()) + " ids but " +
+                std::to_string(poses.size()) + " poses");
+  }
+  for (std::uint32_t id : ids) {
+    check_id(id, "activate_views");
+    if (views_[id].active) throw Error("cpu backend: activate_views: view " + std::to_string(id) + " is already active");
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);
+}
+
+CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q) const {
+  Filter f;
+  f.centre = q.position.cast<float>();
+  f.only_open = true;
+  ViewPose fixed;
+  fixed.position = q.position;
+  fixed.yaw_deg = q.yaw_deg;
+  fixed.pitch_deg = q.pitch_deg;
+  if (q.search_orientation) {
+    // Only directions that some frustum within the pitch range can contain.
+    const double lo = (scene_.options.min_pitch_deg * kDeg) - half_diagonal_rad_;
+    const double hi = (scene_.options.max_pitch_deg * kDeg) + half_diagonal_rad_;
+    f.shape = Filter::Shape::ElevationBand;
+    f.min_uz = lo <= -std::numbers::pi / 2 ? -1.0f : static_cast<float>(std::sin(lo));
+    f.max_uz = hi >= std::numbers::pi / 2 ? 1.0f : static_cast<float>(std::sin(hi));
+  } else {
+    f = frustum_filter(fixed);
+    f.only_open = true;
+  }
+  const std::vector<std::uint32_t> ids = gather_visible(f);
+
+  std::vector<RayGainQuery> queries(ids.size());
+  const float c[3] = {f.centre.x(), f.centre.y(), f.centre.z()};
+  std::vector<float> dx(ids.size()), dy(ids.size()), dz(ids.size()), gain(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::uint32_t s = ids[k];
+    const float p[3] = {px_[s], py_[s], pz_[s]}, n[3] = {nx_[s], ny_[s], nz_[s]};
+    queries[k].sample = s;
+    queries[k].ray = make_observation_ray(p, n, c, kCandidateView);
+    const float inv = 1.0f / queries[k].ray.distance_m;
+    dx[k] = (p[0] - c[0]) * inv, dy[k] = (p[1] - c[1]) * inv, dz[k] = (p[2] - c[2]) * inv;
+  }
+  scene_.heuristic->ray_gains(store_.view(), queries, gain);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::uint32_t s = ids[k];
+    const unsigned n = store_.count(s);
+    gain[k] = sample_cost(h_[s], n, objective_params_) - sample_cost(h_[s] + gain[k], n + 1, objective_params_);
+  }
+  const GainDirections dirs{dx, dy, dz, gain};
+  const OrientationChoice choice =
+      q.search_orientation ? search_->search(dirs) : search_->evaluate(q.yaw_deg, q.pitch_deg, dirs);
+  CandidateResult result;
+  result.pose.position = q.position;
+  result.pose.yaw_deg = choice.yaw_deg;
+  result.pose.pitch_deg = choice.pitch_deg;
+  result.delta_objective = -choice.gain;
+  result.visible_samples = choice.count;
+  return result;
+}
+
+void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
+  require_setup("evaluate_candidates");
+  if (queries.size() != results.size()) {
+    throw Error("cpu backend: evaluate_candidates: " + std::to_string(queries.size()) + " queries but " +
+                std::to_string(results.size()) + " results");
+  }
+  for (const auto& q : queries) {
+    if (!q.position.allFinite() || !std::isfinite(q.yaw_deg) || !std::isfinite(q.pitch_deg)) {
+      throw Error("cpu backend: evaluate_candidates: a candidate has a non-finite position or orientation");
+    }
+  }
+  const auto t0 = now_ns();
+  arena_->execute([&] {
+    tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t k) { results[k] = evaluate_one(queries[k]); });
+  });
+  candidates_.fetch_add(queries.size(), std::memory_order_relaxed);
+  candidate_ns_.fetch_add(now_ns() - t0, std::memory_order_relaxed);
+}
+
+double CpuBackend::removal_delta(std::uint32_t id) {
+  require_setup("removal_delta");
+  check_id(id, "removal_delta");
+  const ViewRecord& view = views_[id];
+  if (!view.active) throw Error("cpu backend: removal_delta: view " + std::to_string(id) + " is not active");
+  double delta = 0.0;
+  arena_->execute([&] {
+    const std::vector<ObservationRay> rays = observation_rays(view.pose.position, view.samples, id);
+    std::vector<RayGainQuery> queries(rays.size());
+    for (std::size_t k = 0; k < rays.size(); ++k) queries[k] = {view.samples[k], rays[k]};
+    std::vector<float> dh(rays.size());
+    scene_.heuristic->ray_gains(store_.view(), queries, dh);  // skips the view's own ray
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+      const std::uint32_t s = view.samples[k];
+      const unsigned n = store_.count(s);
+      const float h_after = std::max(0.0f, h_[s] - dh[k]);
+      delta += double(sample_cost(h_after, n - 1, objective_params_)) - sample_cost(h_[s], n, objective_params_);
+    }
+  });
+  return delta;
+}
+
+EngineFigures CpuBackend::figures() const {
+  require_setup("figures");
+  EngineFigures f = compute_figures(h_, store_.counts(), objective_params_);
+  for (const auto& v : views_) f.num_active_views += v.active;
+  f.num_observation_rays = store_.num_rays();
+  f.observation_bytes = store_.ray_bytes();
+  return f;
+}
+
+std::vector<float> CpuBackend::sample_values() const {
+  require_setup("sample_values");
+  std::vector<float> out(h_.size());
+  for (std::size_t k = 0; k < h_.size(); ++k) out[external_of_[k]] = h_[k];
+  return out;
+}
+
+std::vector<std::uint32_t> CpuBackend::observation_counts() const {
+  require_setup("observation_counts");
+  std::vector<std::uint32_t> out(h_.size());
+  for (std::size_t k = 0; k < h_.size(); ++k) out[external_of_[k]] = store_.count(static_cast<std::uint32_t>(k));
+  return out;
+}
+
+std::vector<std::uint32_t> CpuBackend::visible_samples(const ViewPose& pose) {
+  require_setup("visible_samples");
+  std::vector<std::uint32_t> ids;
+  arena_->execute([&] { ids = gather_visible(frustum_filter(pose)); });
+  for (auto& s : ids) s = external_of_[s];
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+void CpuBackend::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+  require_setup("intersect");
+  if (rays.size() != hits.size()) throw Error("cpu backend: intersect: rays and hits differ in length");
+  arena_->execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 1024), [&](const auto& r) {
+      for (std::size_t k = r.begin(); k < r.end(); ++k) hits[k] = embree_->intersect(rays[k]);
+    });
+  });
+}
+
+nlohmann::json CpuBackend::statistics() const {
+  nlohmann::json j;
+  j["rays_cast"] = rays_cast_.load();
+  j["candidates_evaluated"] = candidates_.load();
+  j["candidate_seconds"] = candidate_ns_.load() * 1e-9;
+  j["candidates_per_second"] = candidate_ns_.load() ? candidates_.load() / (candidate_ns_.load() * 1e-9) : 0.0;
+  j["activations"] = activations_;
+  j["deactivations"] = deactivations_;
+  j["update_seconds"] = update_ns_ * 1e-9;
+  j["set_views_seconds"] = build_ns_ * 1e-9;
+  j["observation_rays"] = store_.num_rays();
+  j["observation_ray_bytes"] = store_.ray_bytes();
+  j["observation_index_bytes"] = store_.index_bytes();
+  std::size_t view_bytes = 0;
+  for (const auto& v : views_) view_bytes += v.samples.capacity() * sizeof(std::uint32_t);
+  j["view_sample_bytes"] = view_bytes;
+  j["bytes_per_observation_ray"] = store_.num_rays() ? double(store_.ray_bytes()) / store_.num_rays() : 0.0;
+  j["list_relocations"] = store_.relocations();
+  j["list_compactions"] = store_.compactions();
+  return j;
+}
+
+}  // namespace reconplan::cpu
+
+RECONPLAN_EXPORT_PLUGIN(reconplan::Backend, reconplan::cpu::CpuBackend, "cpu",
+                        "Reconstructability engine on the CPU: Embree 3 (robust) visibility, TBB, incremental lists")

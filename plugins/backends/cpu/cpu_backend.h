@@ -1,0 +1,129 @@
+#pragma once
+// The `cpu` backend: the reconstructability engine on the CPU with Embree 3 and TBB (§4.2-4.3).
+//
+// Samples are kept in the cell order of a SampleGrid (internal ids), so a range query is a set
+// of contiguous id ranges and a camera's rays into one cell are coherent. Visibility v(s, V):
+// within d_max, facing the camera (angle to the normal below max_observation_angle_deg), inside
+// the frustum reduced by fov_margin_deg, and the segment camera → sample unoccluded (it stops
+// ray_epsilon_m short of the sample so that the sample's own surface does not occlude it).
+// Observation lists are built once by set_views() and then updated per view; h of the samples a
+// view sees is recomputed from their lists after every change, and O is kept as a double sum
+// updated by the cost differences of those samples.
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "embree_scene.h"
+#include "observation_store.h"
+#include "reconplan/config/parameters.h"
+#include "reconplan/engine/backend.h"
+#include "reconplan/engine/frustum.h"
+#include "reconplan/engine/heuristic.h"
+#include "reconplan/engine/orientation_search.h"
+#include "reconplan/engine/sample_grid.h"
+
+namespace reconplan::cpu {
+
+class CpuBackend final : public Backend {
+ public:
+  static ParameterSchema schema();
+  explicit CpuBackend(const ParameterSet& params);
+  ~CpuBackend() override;
+
+  void setup(const EngineScene& scene) override;
+  std::string description() const override;
+
+  void set_views(std::span<const ViewPose> views) override;
+  std::uint32_t add_view(const ViewPose& pose) override;
+  std::size_t num_views() const override { return views_.size(); }
+  ViewPose view(std::uint32_t id) const override;
+  bool is_active(std::uint32_t id) const override;
+  void deactivate_views(std::span<const std::uint32_t> ids) override;
+  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
+
+  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
+  double removal_delta(std::uint32_t id) override;
+
+  double objective() const override { return objective_; }
+  EngineFigures figures() const override;
+  std::vector<float> sample_values() const override;
+  std::vector<std::uint32_t> observation_counts() const override;
+  std::vector<std::uint32_t> visible_samples(const ViewPose& pose) override;
+  void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
+  nlohmann::json statistics() const override;
+  nlohmann::json microbenchmark(const nlohmann::json& request) override;
+
+ private:
+  /// Which samples a visibility query considers (before the occlusion test).
+  struct Filter {
+    Vec3f centre = Vec3f::Zero();
+    enum class Shape { Frustum, Cone, ElevationBand } shape = Shape::Frustum;
+    CameraRotation rotation{};   ///< Frustum
+    float axis[3] = {0, 0, -1};  ///< Cone (and cell culling of Frustum)
+    float cos_cone = -1.0f;      ///< Cone and cell culling
+    float min_uz = -1.0f, max_uz = 1.0f;  ///< ElevationBand: z of the unit direction camera → sample
+    bool only_open = false;      ///< skip samples with h ≥ h_max (their gain is 0 whatever happens)
+  };
+  Filter frustum_filter(const ViewPose& pose) const;
+  /// Internal ids (ascending) of the unoccluded samples passing the filter.
+  std::vector<std::uint32_t> gather_visible(const Filter& filter, std::vector<RTCRay>* rays_out = nullptr) const;
+  /// Observation rays of view `view_id` at `position` for the given internal samples.
+  std::vector<ObservationRay> observation_rays(const Vec3d& position, std::span<const std::uint32_t> samples,
+                                               std::uint32_t view_id) const;
+  CandidateResult evaluate_one(const CandidateQuery& query) const;
+  void activate_one(std::uint32_t id, const ViewPose& pose);
+  void deactivate_one(std::uint32_t id);
+  /// Recomputes h of the samples from their lists and updates O, |U| and the open-cell counts;
+  /// old_cost[k] is the cost of samples[k] before the change.
+  void refresh_samples(std::span<const std::uint32_t> samples, const std::vector<double>& old_cost);
+  std::vector<double> costs(std::span<const std::uint32_t> samples) const;
+  void require_setup(const char* what) const;
+  void check_id(std::uint32_t id, const char* what) const;
+
+  struct ViewRecord {
+    ViewPose pose;
+    bool active = false;
+    std::vector<std::uint32_t> samples;  ///< internal ids it sees (ascending) while active
+  };
+
+  // parameters
+  double ray_epsilon_m_;
+  double cell_size_m_;
+  bool single_rays_;
+
+  // scene
+  EngineScene scene_;
+  bool ready_ = false;
+  std::unique_ptr<tbb::task_arena> arena_;
+  std::unique_ptr<EmbreeScene> embree_;
+  std::unique_ptr<SampleGrid> grid_;
+  std::unique_ptr<OrientationSearch> search_;
+  FrustumShape frustum_{};
+  double half_diagonal_rad_ = 0.0;
+  float max_distance_ = 0.0f;
+  float cos_max_observation_ = 0.0f;
+  ObjectiveParams objective_params_;
+
+  // samples in internal (cell) order
+  std::vector<float> px_, py_, pz_, nx_, ny_, nz_;
+  std::vector<std::uint32_t> external_of_;
+  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> open_in_cell_;  ///< samples with h < h_max per cell
+
+  // state
+  std::vector<float> h_;
+  ObservationStore store_;
+  std::vector<ViewRecord> views_;
+  double objective_ = 0.0;
+  std::size_t num_unseen_ = 0;
+
+  // statistics
+  mutable std::atomic<std::uint64_t> rays_cast_{0};
+  mutable std::atomic<std::uint64_t> candidates_{0};
+  mutable std::atomic<std::uint64_t> candidate_ns_{0};
+  std::uint64_t activations_ = 0, deactivations_ = 0, update_ns_ = 0, build_ns_ = 0;
+};
+
+}  // namespace reconplan::cpu

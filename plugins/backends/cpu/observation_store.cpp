@@ -1,0 +1,133 @@
+#include "observation_store.h"
+
+#include <algorithm>
+#include <atomic>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "reconplan/util/error.h"
+
+namespace reconplan::cpu {
+
+void ObservationStore::build(std::uint32_t num_samples, const std::vector<std::vector<std::uint32_t>>& samples_of_view,
+                             const std::vector<std::vector<ObservationRay>>& rays_of_view) {
+  count_.assign(num_samples, 0);
+  for (const auto& samples : samples_of_view) {
+    for (std::uint32_t s : samples) ++count_[s];
+  }
+  offset_.assign(num_samples, 0);
+  capacity_.assign(num_samples, 0);
+  std::size_t total = 0;
+  num_rays_ = 0;
+  for (std::uint32_t s = 0; s < num_samples; ++s) {
+    offset_[s] = static_cast<std::uint32_t>(total);
+    capacity_[s] = capacity_for(count_[s]);
+    total += capacity_[s];
+    num_rays_ += count_[s];
+  }
+  if (total > 0xFFFFFFF0u) {
+    throw Error("cpu backend: more than 4 billion observation rays; use fewer samples (sampling.density_per_m2) "
+                "or fewer views");
+  }
+  std::vector<ObservationRay>().swap(rays_);
+  rays_.resize(total);
+  used_ = capacity_sum_ = total;
+  std::fill(count_.begin(), count_.end(), 0u);
+  for (std::size_t v = 0; v < samples_of_view.size(); ++v) {
+    const auto& samples = samples_of_view[v];
+    const auto& rays = rays_of_view[v];
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const std::uint32_t s = samples[k];
+      rays_[offset_[s] + count_[s]++] = rays[k];
+    }
+  }
+}
+
+void ObservationStore::reserve_rays(std::size_t size) {
+  if (size > rays_.capacity()) rays_.reserve(size + size / 32 + 16);
+  if (size > rays_.size()) rays_.resize(size);
+}
+
+void ObservationStore::add(std::span<const std::uint32_t> samples, std::span<const ObservationRay> rays) {
+  std::vector<std::uint32_t> overflow;  // positions k whose list is full
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::uint32_t s = samples[k];
+    if (count_[s] < capacity_[s]) {
+      rays_[offset_[s] + count_[s]++] = rays[k];
+    } else {
+      overflow.push_back(static_cast<std::uint32_t>(k));
+    }
+  }
+  if (!overflow.empty()) {
+    std::size_t growth = 0;
+    for (std::uint32_t k : overflow) growth += capacity_for(count_[samples[k]] + 1);
+    // Out of room: squeeze the holes out first (one copy of the array instead of a reallocation
+    // now and a compaction soon after).
+    if (used_ + growth > rays_.capacity() && used_ > capacity_sum_) compact(growth);
+    if (used_ + growth > 0xFFFFFFF0u) throw Error("cpu backend: observation array exceeds 4 billion rays");
+    reserve_rays(used_ + growth);
+    for (std::uint32_t k : overflow) {
+      const std::uint32_t s = samples[k];
+      const std::uint32_t cap = capacity_for(count_[s] + 1);
+      capacity_sum_ += cap - capacity_[s];
+      std::copy(rays_.begin() + offset_[s], rays_.begin() + offset_[s] + count_[s], rays_.begin() + used_);
+      offset_[s] = static_cast<std::uint32_t>(used_);
+      capacity_[s] = cap;
+      used_ += cap;
+      rays_[offset_[s] + count_[s]++] = rays[k];
+      ++relocations_;
+    }
+  }
+  num_rays_ += samples.size();
+  // Holes left by relocated lists: compact when they exceed 1/32 of the rays.
+  if (used_ - capacity_sum_ > num_rays_ / 32 + 64) compact(0);
+}
+
+void ObservationStore::remove(std::span<const std::uint32_t> samples, std::uint32_t view) {
+  std::atomic<bool> missing{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 2048), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const std::uint32_t s = samples[k];
+      ObservationRay* list = rays_.data() + offset_[s];
+      std::uint32_t n = count_[s], i = 0;
+      while (i < n && list[i].view != view) ++i;
+      if (i == n) {
+        missing.store(true, std::memory_order_relaxed);
+        continue;
+      }
+      // Keep the remaining order (so h sums in a reproducible order): shift the tail down.
+      for (; i + 1 < n; ++i) list[i] = list[i + 1];
+      count_[s] = n - 1;
+    }
+  });
+  if (missing) throw Error("cpu backend: view " + std::to_string(view) + " misses from an observation list (a bug)");
+  num_rays_ -= samples.size();
+}
+
+void ObservationStore::compact(std::size_t growth) {
+  // Squeeze out the holes and give every list its one spare slot again.
+  std::vector<std::uint32_t> new_offset(count_.size()), new_capacity(count_.size());
+  std::size_t total = 0;
+  for (std::size_t s = 0; s < count_.size(); ++s) {
+    new_offset[s] = static_cast<std::uint32_t>(total);
+    new_capacity[s] = capacity_for(count_[s]);
+    total += new_capacity[s];
+  }
+  std::vector<ObservationRay> next;
+  next.reserve(total + growth + (total + growth) / 32 + 16);
+  next.resize(total);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count_.size(), 4096), [&](const auto& r) {
+    for (std::size_t s = r.begin(); s < r.end(); ++s) {
+      std::copy(rays_.begin() + offset_[s], rays_.begin() + offset_[s] + count_[s], next.begin() + new_offset[s]);
+    }
+  });
+  rays_.swap(next);
+  offset_.swap(new_offset);
+  capacity_.swap(new_capacity);
+  used_ = capacity_sum_ = total;
+  ++compactions_;
+}
+
+}  // namespace reconplan::cpu

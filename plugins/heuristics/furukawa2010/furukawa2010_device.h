@@ -1,0 +1,12 @@
+#pragma once
+// Device entry points of furukawa2010 (defined in furukawa2010_device.cu, built only with nvcc).
+#include <cstdint>
+
+#include "furukawa2010_math.h"
+
+namespace reconplan::furukawa2010 {
+void device_sample_values(const Pair& pair, const ObservationListsView& lists, const std::uint32_t* samples,
+                          std::uint32_t num_samples, float* h_out, void* stream);
+void device_ray_gains(const Pair& pair, const ObservationListsView& lists, const RayGainQuery* queries,
+                      std::uint32_t num_queries, float* gain_out, void* stream);
+}  // namespace reconplan::furukawa2010
