@@ -10,6 +10,10 @@ scene:
   preset: town-small          # built-in procedural scene (reconplan scene --list); or set `mesh:`
   seed: 1                     # seed of the procedural generator
 
+proxy:                        # what the planner plans on (§4.1)
+  source: nadir_capture       # height-map proxy of a simulated nadir flight over the scene;
+                              # or mesh, point_cloud, dsm, cityjson with `path: FILE`
+
 camera:
   preset: sony-nex7           # sony-nex7 (the paper's), dji-phantom4pro; fields below override
 
@@ -33,6 +37,7 @@ backend:
   plugin: cpu
 
 airspace:
+  model: min_distance         # min_distance (distance to the proxy) or height_map (§4.1 dilation)
   min_distance_m: 2.5         # minimum distance to any surface of the proxy
   ceiling_above_ground_m: 120 # common legal limit
   floor_above_ground_m: 2.5
@@ -47,9 +52,24 @@ initial_views:
 
 optimizer:
   plugin: simplex
+  max_time_s: 30              # keeps the default plan under a minute; 0 = until converged
 
 tour:
   plugin: two_opt
+
+trajectory:
+  sample_spacing_m: 0.5       # the path is checked against the airspace at this spacing
+
+flights:
+  max_flight_time_s: 480      # battery (8 minutes, §6.3)
+  image_interval_s: 2
+  max_speed_mps: 5
+  home: auto                  # or [x, y, z] in ENU metres
+
+mission:
+  formats: all                # views, trajectory, QGroundControl, KML, GeoJSON, Litchi, COLMAP
+  flavour: px4                # px4, ardupilot (QGroundControl plans)
+  # geodetic_origin: {lat: 47.3769, lon: 8.5417, h: 408}   # needed for lat/lon formats
 
 plugins:
   paths: []                   # searched before RECONPLAN_PLUGIN_PATH and the install tree

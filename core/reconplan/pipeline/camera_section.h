@@ -1,0 +1,12 @@
+#pragma once
+// The `camera` config section: a preset, optionally with fields overridden.
+#include "reconplan/camera/camera.h"
+#include "reconplan/config/parameters.h"
+
+namespace reconplan {
+
+ParameterSchema camera_schema();
+/// The preset named by `preset` with every field given a non-zero value replaced.
+Camera camera_from_parameters(const ParameterSet& params);
+
+}  // namespace reconplan

@@ -1,0 +1,89 @@
+#include "reconplan/pipeline/plan_config.h"
+
+#include <algorithm>
+
+#include "reconplan/airspace/min_distance_airspace.h"
+#include "reconplan/engine/engine_config.h"
+#include "reconplan/mission/mission_options.h"
+#include "reconplan/pipeline/camera_section.h"
+#include "reconplan/planning/engine_session.h"
+#include "reconplan/planning/initial_views_config.h"
+#include "reconplan/proxy/proxy_builder.h"
+#include "reconplan/scene/scene_config.h"
+#include "reconplan/trajectory/trajectory_options.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan {
+
+const std::vector<std::string>& plan_config_sections() {
+  static const std::vector<std::string> sections{
+      "seed",   "output_dir", "scene",   "proxy",         "camera",    "sampling",   "engine",  "heuristic",
+      "backend", "airspace",  "initial_views", "optimizer", "tour",      "trajectory", "flights", "mission",
+      "plugins"};
+  return sections;
+}
+
+bool section_disabled(const ConfigNode* section) {
+  return section == nullptr || section->is_null() || (section->is_scalar() && section->text() == "none");
+}
+
+ParameterSchema plan_airspace_schema() {
+  ParameterSchema schema = airspace_schema();
+  proxy::add_height_map_airspace_parameters(schema);
+  return schema;
+}
+
+namespace {
+
+const ConfigNode& section_or_null(const ConfigNode& root, const std::string& key) {
+  static const ConfigNode null_node;
+  const ConfigNode* node = root.find(key);
+  return node ? *node : null_node;
+}
+
+}  // namespace
+
+void validate_plan_config(const ConfigNode& root, const PluginRegistry& registry) {
+  if (!root.is_map()) throw ConfigError(root.location().str() + ": a plan config must be a map of sections");
+  const auto& known = plan_config_sections();
+  for (const std::string& key : root.keys()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      const std::string near = nearest_match(key, known);
+      throw ConfigError(root.key_location(key).str() + ": unknown section '" + key + "'" +
+                        (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                        "; valid sections are listed in configs/default.yaml");
+    }
+  }
+  if (const ConfigNode* seed = root.find("seed")) {
+    if (seed->as_int() < 0) throw ConfigError(seed->location().str() + ": seed must be ≥ 0");
+  }
+  if (const ConfigNode* out = root.find("output_dir")) {
+    if (!out->is_scalar() || out->text().empty()) {
+      throw ConfigError(out->location().str() + ": output_dir must be a non-empty path");
+    }
+  }
+
+  bind_parameters(scene_schema(), section_or_null(root, "scene"), "scene");
+  bind_parameters(proxy_schema(), section_or_null(root, "proxy"), "proxy");
+  bind_parameters(camera_schema(), section_or_null(root, "camera"), "camera");
+  bind_parameters(sampling_schema(), section_or_null(root, "sampling"), "sampling");
+  bind_parameters(engine_schema(), section_or_null(root, "engine"), "engine");
+  bind_parameters(plan_airspace_schema(), section_or_null(root, "airspace"), "airspace");
+  bind_parameters(initial_views_schema(), section_or_null(root, "initial_views"), "initial_views");
+  TrajectoryOptions::from_config(section_or_null(root, "trajectory"));
+  FlightOptions::from_config(section_or_null(root, "flights"));
+  MissionOptions::from_config(section_or_null(root, "mission"));
+
+  registry.bind_section(PluginKind::Heuristic, section_or_null(root, "heuristic"), "heuristic");
+  const ConfigNode& backend = section_or_null(root, "backend");
+  // `backend: auto` is resolved at run time (cuda where a usable device exists, else cpu).
+  if (!(backend.is_scalar() && backend.text() == "auto")) {
+    registry.bind_section(PluginKind::Backend, backend, "backend");
+  }
+  for (auto [key, kind] : {std::pair{"optimizer", PluginKind::Optimizer}, std::pair{"tour", PluginKind::Tour}}) {
+    const ConfigNode* node = root.find(key);
+    if (!section_disabled(node)) registry.bind_section(kind, *node, key);
+  }
+}
+
+}  // namespace reconplan

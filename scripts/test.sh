@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 dependencies, builds reconplan with its tests and runs the whole suite.
+# Tests that need a GPU skip with a message where there is none.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=ON
+cmake --build build -j"$(nproc)"
+ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600
