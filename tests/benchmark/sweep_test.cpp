@@ -1,0 +1,84 @@
+// A tiny sweep through the reconplan executable: the expected rows, columns and plots.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "reconplan/benchmark/sweep_run.h"
+
+namespace reconplan {
+namespace {
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST(Sweep, TinySceneProducesTheExpectedRows) {
+  const std::filesystem::path exe = RECONPLAN_EXECUTABLE;
+  if (!std::filesystem::exists(exe)) GTEST_SKIP() << "reconplan executable not built: " << exe;
+  SweepPlan plan;
+  plan.shared_overrides = {"scene.preset=town-small", "sampling.density_per_m2=0.5", "tour=none",
+                           "engine.histogram_subdivisions=1", "engine.orientation_resolution_deg=10"};
+  plan.axes = {{"optimizer", {"nadir_grid", "oblique_grid"}}, {"initial_views.altitude_m", {"25", "40"}}};
+  plan.seeds = {1};
+  plan.parallel = 2;
+  const auto out = std::filesystem::temp_directory_path() / "reconplan_sweep_test";
+  std::filesystem::remove_all(out);
+  const auto runs = expand_sweep(plan);
+  const auto rows = run_sweep(exe, plan, runs, out);
+  ASSERT_EQ(rows.size(), 4u);
+  for (const SweepRow& row : rows) {
+    ASSERT_EQ(row.exit_code, 0) << row.run.name << ": see " << (out / row.run.name / "log.txt");
+    EXPECT_TRUE(row.summary.is_object());
+    EXPECT_GT(row.peak_memory_mb, 1.0);
+  }
+  const auto table = parse_csv(sweep_csv(plan, rows));
+  ASSERT_EQ(table.size(), 5u);
+  const auto& header = table[0];
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t views = col("views"), objective = col("objective"), fraction = col("fraction_h_ge_hmax");
+  const std::size_t initial = col("initial_objective"), optimize_s = col("stage_optimize_s");
+  EXPECT_EQ(table[1][col("optimizer")], "nadir_grid");
+  EXPECT_EQ(table[3][col("optimizer")], "oblique_grid");
+  EXPECT_EQ(table[2][col("initial_views.altitude_m")], "40");
+  for (std::size_t r = 1; r < table.size(); ++r) {
+    ASSERT_EQ(table[r].size(), header.size()) << r;
+    EXPECT_EQ(table[r][col("status")], "ok");
+    EXPECT_GT(std::stoul(table[r][views]), 0u);
+    EXPECT_GE(std::stod(table[r][objective]), 0.0);
+    const double f = std::stod(table[r][fraction]);
+    EXPECT_TRUE(f >= 0.0 && f <= 1.0);
+    EXPECT_FALSE(table[r][optimize_s].empty());
+  }
+  // nadir_grid places its own grid (its altitude_m, 25 m by default) whatever the initial network:
+  // the same views and O at both initial altitudes; the oblique grid follows the initial count.
+  EXPECT_DOUBLE_EQ(std::stod(table[1][objective]), std::stod(table[2][objective]));
+  EXPECT_EQ(table[1][views], table[2][views]);
+  EXPECT_NE(table[3][views], table[4][views]);
+  // The oblique grid matches the initial network's view count.
+  for (int r : {3, 4}) {
+    const auto& s = rows[static_cast<std::size_t>(r - 1)].summary["results"];
+    EXPECT_EQ(std::stoul(table[static_cast<std::size_t>(r)][views]), s["initial_views"]["views"].get<std::size_t>());
+  }
+  const auto plots = write_sweep_plots(plan, rows, out);
+  ASSERT_EQ(plots.size(), 3u);
+  for (const auto& p : plots) EXPECT_GT(std::filesystem::file_size(p), 200u) << p;
+}
+
+}  // namespace
+}  // namespace reconplan
