@@ -62,33 +62,8 @@ TEST(PluginTree, EveryBuiltPluginIsDiscoveredWithoutProblems) {
   EXPECT_EQ(registry().plugins().size(), built_plugin_targets().size());
 }
 
-// Every shipped config names plugins that exist, with parameters they accept. (The core sections
-// are validated by the pipeline's own schemas.)
-TEST(ShippedConfigs, PluginSectionsBindAgainstTheDiscoveredPlugins) {
-  const std::pair<const char*, PluginKind> sections[] = {{"heuristic", PluginKind::Heuristic},
-                                                         {"backend", PluginKind::Backend},
-                                                         {"optimizer", PluginKind::Optimizer},
-                                                         {"tour", PluginKind::Tour}};
-  int configs = 0;
-  for (const auto& entry : fs::directory_iterator(fs::path(RECONPLAN_SOURCE_DIR) / "configs")) {
-    if (entry.path().extension() != ".yaml") continue;
-    ++configs;
-    const ConfigNode config = load_config(entry.path());
-    for (const auto& [section, kind] : sections) {
-      const ConfigNode* node = config.find(section);
-      if (!node || node->is_null()) continue;  // the stage is not configured: the pipeline skips it
-      EXPECT_NO_THROW({
-        try {
-          registry().bind_section(kind, *node, section);
-        } catch (const Error& e) {
-          ADD_FAILURE() << e.what();
-          throw;
-        }
-      }) << entry.path() << " section " << section;
-    }
-  }
-  EXPECT_GE(configs, 1);
-}
+// Shipped configs are validated in full (core sections, plugin sections, `backend: auto`,
+// `optimizer: none`) by tests/configs.
 
 // One plugin per test instance, so that failures name the plugin.
 class PluginConformance : public ::testing::TestWithParam<std::size_t> {
