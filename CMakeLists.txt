@@ -32,6 +32,11 @@ include(ReconplanDependencies)
 include(ReconplanWarnings)
 include(ReconplanPlugin)
 
+# Before any add_subdirectory: plugins declare their tests in their own folders.
+if(RECONPLAN_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(core)
 
 # Every folder plugins/<kind>/<name>/ with a CMakeLists.txt is a plugin: adding one needs no edit here.
@@ -44,7 +49,6 @@ foreach(_dir IN LISTS _plugin_dirs)
 endforeach()
 
 if(RECONPLAN_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
