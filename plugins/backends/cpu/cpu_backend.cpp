@@ -16,6 +16,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
 
@@ -384,23 +385,16 @@ void CpuBackend::deactivate_one(std::uint32_t id) {
 
 void CpuBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   require_setup("deactivate_views");
-  for (std::uint32_t id : ids) {
-    check_id(id, "deactivate_views");
-    if (!views_[id].active) throw Error("cpu backend: deactivate_views: view " + std::to_string(id) + " is not active");
-  }
+  check_view_transition("cpu", "deactivate_views", ids, views_.size(), true,
+                        [&](std::uint32_t id) { return views_[id].active; });
   for (std::uint32_t id : ids) deactivate_one(id);
 }
 
 void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
   require_setup("activate_views");
-  if (ids.size() != poses.size()) {
-    throw Error("cpu backend: activate_views: " + std::to_string(ids.size()) + " ids but " +
-                std::to_string(poses.size()) + " poses");
-  }
-  for (std::uint32_t id : ids) {
-    check_id(id, "activate_views");
-    if (views_[id].active) throw Error("cpu backend: activate_views: view " + std::to_string(id) + " is already active");
-  }
+  check_pose_count("cpu", ids.size(), poses.size());
+  check_view_transition("cpu", "activate_views", ids, views_.size(), false,
+                        [&](std::uint32_t id) { return views_[id].active; });
   for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);
 }
 

@@ -20,6 +20,7 @@
 #include <boost/config.hpp>
 #include <spdlog/spdlog.h>
 
+#include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
@@ -406,10 +407,8 @@ std::uint32_t CudaBackend::add_view(const ViewPose& pose) {
 
 void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   require_setup("deactivate_views");
-  for (std::uint32_t id : ids) {
-    check_id(id, "deactivate_views");
-    if (!views_[id].active) throw Error("cuda backend: deactivate_views: view " + std::to_string(id) + " is not active");
-  }
+  check_view_transition("cuda", "deactivate_views", ids, views_.size(), true,
+                        [&](std::uint32_t id) { return views_[id].active; });
   if (ids.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   DeviceState& d = *device_;
@@ -426,14 +425,9 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
 
 void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
   require_setup("activate_views");
-  if (ids.size() != poses.size()) {
-    throw Error("cuda backend: activate_views: " + std::to_string(ids.size()) + " ids but " +
-                std::to_string(poses.size()) + " poses");
-  }
-  for (std::uint32_t id : ids) {
-    check_id(id, "activate_views");
-    if (views_[id].active) throw Error("cuda backend: activate_views: view " + std::to_string(id) + " is already active");
-  }
+  check_pose_count("cuda", ids.size(), poses.size());
+  check_view_transition("cuda", "activate_views", ids, views_.size(), false,
+                        [&](std::uint32_t id) { return views_[id].active; });
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
   add_rays(ids);

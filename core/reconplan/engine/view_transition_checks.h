@@ -1,0 +1,37 @@
+#pragma once
+// The argument checks every backend makes before deactivate_views / activate_views change any
+// state, written once so that all backends reject the same calls with the same messages.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "reconplan/util/error.h"
+
+namespace reconplan {
+
+/// Throws Error "<backend> backend: <what>: ..." if an id does not exist or a view is not in the
+/// state the call needs (active for deactivation, inactive for activation).
+template <class IsActive>
+void check_view_transition(const char* backend, const char* what, std::span<const std::uint32_t> ids,
+                           std::size_t num_views, bool must_be_active, IsActive&& is_active) {
+  const std::string prefix = std::string(backend) + " backend: " + what + ": ";
+  for (std::uint32_t id : ids) {
+    if (id >= num_views) {
+      throw Error(prefix + "view id " + std::to_string(id) + " does not exist (" + std::to_string(num_views) + " views)");
+    }
+    if (is_active(id) != must_be_active) {
+      throw Error(prefix + "view " + std::to_string(id) + (must_be_active ? " is not active" : " is already active"));
+    }
+  }
+}
+
+/// Throws Error if activate_views got a different number of poses than ids.
+inline void check_pose_count(const char* backend, std::size_t num_ids, std::size_t num_poses) {
+  if (num_ids != num_poses) {
+    throw Error(std::string(backend) + " backend: activate_views: " + std::to_string(num_ids) + " ids but " +
+                std::to_string(num_poses) + " poses");
+  }
+}
+
+}  // namespace reconplan
