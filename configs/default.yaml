@@ -69,6 +69,7 @@ flights:
 mission:
   formats: all                # views, trajectory, QGroundControl, KML, GeoJSON, Litchi, COLMAP
   flavour: px4                # px4, ardupilot (QGroundControl plans)
+  colmap_image_extension: .jpg  # photo file names in colmap/images.txt (DJI cameras write .JPG)
   # geodetic_origin: {lat: 47.3769, lon: 8.5417, h: 408}   # needed for lat/lon formats
 
 plugins:

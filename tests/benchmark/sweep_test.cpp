@@ -70,6 +70,10 @@ TEST(Sweep, TinySceneProducesTheExpectedRows) {
   EXPECT_DOUBLE_EQ(std::stod(table[1][objective]), std::stod(table[2][objective]));
   EXPECT_EQ(table[1][views], table[2][views]);
   EXPECT_NE(table[3][views], table[4][views]);
+  // With the initial network's settings (25 m, 80/80) over the same footprint, nadir_grid places
+  // exactly the initial network.
+  EXPECT_DOUBLE_EQ(std::stod(table[1][objective]), std::stod(table[1][initial]));
+  EXPECT_EQ(std::stoul(table[1][views]), rows[0].summary["results"]["initial_views"]["views"].get<std::size_t>());
   // The oblique grid matches the initial network's view count.
   for (int r : {3, 4}) {
     const auto& s = rows[static_cast<std::size_t>(r - 1)].summary["results"];

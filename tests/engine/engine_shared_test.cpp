@@ -1,5 +1,6 @@
 // Backend-independent engine pieces: summary figures, the sample grid's range query, the frustum
-// test and the orientation search on synthetic gains.
+// test, the stored observation rays and the orientation search on synthetic gains.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -8,6 +9,7 @@
 
 #include "reconplan/engine/backend.h"
 #include "reconplan/engine/frustum.h"
+#include "reconplan/engine/observation.h"
 #include "reconplan/engine/orientation_search.h"
 #include "reconplan/engine/sample_grid.h"
 
@@ -32,6 +34,39 @@ TEST(EngineFigures, ComputedFromValuesAndCounts) {
   const auto j = to_json(f);
   EXPECT_EQ(j["num_unseen"], 1);
   EXPECT_THROW(compute_figures(h, std::vector<std::uint32_t>{1}, {}), Error);
+}
+
+TEST(ObservationRay, StoresTheLocalDirectionWithinItsDocumentedError) {
+  // Random normals and cameras on the facing side, observation angles up to 89°: the stored
+  // direction (16-bit x and y, z recomputed) is within 2.2e-5 rad / cos θ of the exact one.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst_ratio = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    Vec3d n(g(rng), g(rng), g(rng));
+    n.normalize();
+    Vec3d t = n.unitOrthogonal(), b = n.cross(t);
+    const double theta = std::acos(std::cos(89.0 * kDeg) + u(rng) * (1.0 - std::cos(89.0 * kDeg)));
+    const double phi = 2.0 * std::numbers::pi * u(rng);
+    const Vec3d dir = std::cos(theta) * n + std::sin(theta) * (std::cos(phi) * t + std::sin(phi) * b);
+    const double distance = 1.0 + 60.0 * u(rng);
+    const Vec3d p(g(rng) * 50, g(rng) * 50, g(rng) * 10);
+    const Vec3d c = p + distance * dir;
+    const float pf[3] = {float(p.x()), float(p.y()), float(p.z())}, nf[3] = {float(n.x()), float(n.y()), float(n.z())},
+                cf[3] = {float(c.x()), float(c.y()), float(c.z())};
+    const ObservationRay r = make_observation_ray(pf, nf, cf, 7);
+    EXPECT_EQ(r.view, 7u);
+    EXPECT_NEAR(r.distance_m, distance, 1e-4 * distance);
+    EXPECT_NEAR(r.dir_z(), std::cos(theta), 2.2e-5 / std::cos(theta) + 1e-6);
+    // The angle of the stored local direction to the normal (local z).
+    const Vec3d local(r.dir_x(), r.dir_y(), r.dir_z());
+    EXPECT_NEAR(local.norm(), 1.0, 1e-4);
+    const double error = std::abs(std::acos(std::clamp(local.z() / local.norm(), -1.0, 1.0)) - theta);
+    worst_ratio = std::max(worst_ratio, error * std::cos(theta));
+  }
+  EXPECT_LT(worst_ratio, 2.2e-5);
+  EXPECT_GT(worst_ratio, 1e-7);  // the stored values are quantized: the check measures something
 }
 
 TEST(SampleGrid, BallQueryFindsExactlyTheSamplesInRange) {

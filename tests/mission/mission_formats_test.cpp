@@ -263,6 +263,11 @@ TEST(Colmap, CamerasAndWorldToCameraPoses) {
     EXPECT_EQ(c[9], "view_" + std::string(5 - std::to_string(visit[i]).size(), '0') + std::to_string(visit[i]) + ".jpg");
   }
   EXPECT_NE(colmap_points3d_txt().find("POINT3D_ID"), std::string::npos);
+  // Another camera's file names: only the extension changes.
+  const std::string png = colmap_images_txt(ctx, ".PNG");
+  EXPECT_EQ(png.find(".jpg"), std::string::npos);
+  EXPECT_NE(png.find(" view_" + std::string(5 - std::to_string(visit[0]).size(), '0') + std::to_string(visit[0]) + ".PNG\n"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -81,7 +81,8 @@ TEST(PlanMissions, OptionsFromConfig) {
   const auto root = parse_yaml_string(
       "trajectory:\n  sample_spacing_m: 0.25\n"
       "flights:\n  max_flight_time_s: 600\n  home: [1, 2, 3]\n"
-      "mission:\n  geodetic_origin: {lat: 47.1, lon: 8.2, h: 400}\n  formats: [qgc, kml]\n  flavour: both\n",
+      "mission:\n  geodetic_origin: {lat: 47.1, lon: 8.2, h: 400}\n  formats: [qgc, kml]\n  flavour: both\n"
+      "  colmap_image_extension: .JPG\n",
       "plan.yaml");
   const PlanMissionOptions o = PlanMissionOptions::from_config(root);
   EXPECT_DOUBLE_EQ(o.trajectory.sample_spacing_m, 0.25);
@@ -90,9 +91,13 @@ TEST(PlanMissions, OptionsFromConfig) {
   EXPECT_DOUBLE_EQ(o.mission.geodetic_origin->latitude_deg, 47.1);
   EXPECT_EQ(o.mission.formats, (std::vector<std::string>{"qgc", "kml"}));
   EXPECT_EQ(o.mission.flavours, (std::vector<std::string>{"px4", "ardupilot"}));
+  EXPECT_EQ(o.mission.colmap_image_extension, ".JPG");
   const PlanMissionOptions defaults = PlanMissionOptions::from_config(parse_yaml_string("seed: 1\n", "d.yaml"));
   EXPECT_FALSE(defaults.mission.geodetic_origin.has_value());
   EXPECT_EQ(defaults.mission.formats, MissionOptions::all_formats());
+  EXPECT_EQ(defaults.mission.colmap_image_extension, ".jpg");
+  EXPECT_THROW(PlanMissionOptions::from_config(parse_yaml_string("mission:\n  colmap_image_extension: jpg\n", "b.yaml")),
+               ConfigError);  // without the dot
   try {
     PlanMissionOptions::from_config(parse_yaml_string("mission:\n  formats: [qgc, kmz]\n", "bad.yaml"));
     FAIL() << "expected ConfigError";

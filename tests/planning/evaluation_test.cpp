@@ -61,7 +61,9 @@ TEST_F(Evaluation, TwoNadirViewsOfOnePlane) {
   double objective = 0;
   for (std::size_t s = 0; s < h.size(); ++s) {
     const double e = expected_pair(session->samples.positions[s].cast<double>(), v1.position, v2.position, 40.0);
-    ASSERT_NEAR(h[s], e, 1e-4) << "sample " << s;
+    // Rays store directions to 1/32767 (observation.h); near α1 the slope of w1 is 8/rad, so the
+    // stored α's error of up to ~4e-5 rad moves h by up to ~3e-4.
+    ASSERT_NEAR(h[s], e, 3e-4) << "sample " << s;
     objective += (3 - e) * (3 - e);
   }
   // The centre of the plane: α = 2·atan(2/20), d = √404, θ = atan(2/20).
@@ -70,8 +72,9 @@ TEST_F(Evaluation, TwoNadirViewsOfOnePlane) {
   EXPECT_EQ(f.num_unseen, 0u);
   EXPECT_EQ(f.num_active_views, 2u);
   EXPECT_EQ(f.fraction_h_ge_hmax, 0.0);
-  EXPECT_NEAR(f.objective, objective, 1e-3);
-  EXPECT_NEAR(session->backend->objective(), objective, 1e-3);
+  // O sums (3 − h)² of the stored (quantized) rays: relative agreement to 1e-5.
+  EXPECT_NEAR(f.objective, objective, 1e-5 * objective);
+  EXPECT_NEAR(session->backend->objective(), objective, 1e-5 * objective);
   EXPECT_EQ(f.num_observation_rays, 2 * h.size());
 
   // Outputs: the PLY carries h and colours, the histogram is an SVG with all samples.

@@ -38,11 +38,7 @@ void write_colmap_model(const std::filesystem::path& dir, const Camera& camera, 
   trajectory.flights[0].views.resize(all.size());
   std::iota(trajectory.flights[0].views.begin(), trajectory.flights[0].views.end(), 0u);
   const MissionContext context{all, trajectory, camera};
-  std::string images = colmap_images_txt(context);
-  // The writer names the planned photos view_NNNNN.jpg; the rendered images are PNG files.
-  for (std::size_t pos = 0; (pos = images.find(".jpg\n", pos)) != std::string::npos; pos += 5) {
-    images.replace(pos, 5, ".png\n");
-  }
+  const std::string images = colmap_images_txt(context, ".png");  // the rendered images are PNG files
   write_text(dir / "cameras.txt", colmap_cameras_txt(camera));
   write_text(dir / "images.txt", images);
   write_text(dir / "points3D.txt", colmap_points3d_txt());

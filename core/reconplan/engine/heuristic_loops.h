@@ -41,7 +41,7 @@ struct PairGeometry {
 
 RECONPLAN_HD PairGeometry pair_geometry(const ObservationRay& a, const ObservationRay& b) {
   const float az = a.dir_z(), bz = b.dir_z();
-  float c = a.dir_x * b.dir_x + a.dir_y * b.dir_y + az * bz;
+  float c = a.dir_x() * b.dir_x() + a.dir_y() * b.dir_y() + az * bz;
   c = c > 1.0f ? 1.0f : (c < -1.0f ? -1.0f : c);
   PairGeometry g;
   g.parallax_rad = acosf(c);

@@ -2,26 +2,48 @@
 // Observation rays (paper §4.3): for each sample, the list of views that see it, each stored as
 // the direction towards the camera in the sample's local frame (z = surface normal) and the
 // distance. Because a sample only counts as observed from the side its normal faces, the local z
-// component is positive and need not be stored: 16 bytes per ray.
+// component is positive and need not be stored. x and y are kept as 16-bit fixed point (steps of
+// 1/32767): 12 bytes per ray, so that the lists of a city-scale plan stay within memory (issue 3:
+// at most 16 B per ray including the lists' slack). The angle error this leaves is at most about
+// 2.2e-5 rad / cos θ (θ the observation angle): 0.0013° at nadir, 0.014° at the default 85° limit,
+// around a tenth of one pixel's angle of the paper's camera (1.3e-4 rad) at nadir and far below
+// the 2.5° orientation resolution everywhere. Every backend stores the same values, so CPU and GPU
+// results still agree to float rounding.
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "reconplan/engine/host_device.h"
 
 namespace reconplan {
 
 struct ObservationRay {
-  float dir_x;          ///< local-frame unit direction sample → camera, x component
-  float dir_y;          ///< y component; z = sqrt(1 - x² - y²) = cos(observation angle)
-  float distance_m;     ///< sample → camera centre
-  std::uint32_t view;   ///< id of the observing view
+  static constexpr float kDirScale = 32767.0f;
+  std::int16_t dir_x_fixed;  ///< local-frame unit direction sample → camera, x · 32767
+  std::int16_t dir_y_fixed;  ///< y · 32767
+  float distance_m;              ///< sample → camera centre
+  std::uint32_t view;            ///< id of the observing view
 
+  ObservationRay() = default;  // trivial, so device buffers and shared memory need no constructor
+  RECONPLAN_HD ObservationRay(float x, float y, float distance, std::uint32_t view_id)
+      : dir_x_fixed(to_fixed(x)), dir_y_fixed(to_fixed(y)), distance_m(distance), view(view_id) {}
+
+  RECONPLAN_HD float dir_x() const { return dir_x_fixed * (1.0f / kDirScale); }
+  RECONPLAN_HD float dir_y() const { return dir_y_fixed * (1.0f / kDirScale); }
   RECONPLAN_HD float dir_z() const {
-    const float zz = 1.0f - dir_x * dir_x - dir_y * dir_y;
+    const float x = dir_x(), y = dir_y();
+    const float zz = 1.0f - x * x - y * y;
     return zz > 0.0f ? sqrtf(zz) : 0.0f;
   }
+
+ private:
+  RECONPLAN_HD static std::int16_t to_fixed(float v) {
+    const float c = v < -1.0f ? -1.0f : (v > 1.0f ? 1.0f : v);
+    return static_cast<std::int16_t>(lrintf(c * kDirScale));
+  }
 };
-static_assert(sizeof(ObservationRay) == 16, "observation rays must stay 16 bytes");
+static_assert(sizeof(ObservationRay) == 12, "observation rays must stay 12 bytes");
+static_assert(std::is_trivially_default_constructible_v<ObservationRay>);
 
 /// Per-sample observation lists in one array: sample s owns rays[offset[s] .. offset[s]+count[s]).
 /// Backends may leave slack between lists (offset[s+1] - offset[s] >= count[s]) so that rays can be
@@ -63,12 +85,7 @@ RECONPLAN_HD ObservationRay make_observation_ray(const float p[3], const float n
   d0 *= inv; d1 *= inv; d2 *= inv;
   float t[3], b[3];
   local_frame(n[0], n[1], n[2], t, b);
-  ObservationRay r;
-  r.dir_x = d0 * t[0] + d1 * t[1] + d2 * t[2];
-  r.dir_y = d0 * b[0] + d1 * b[1] + d2 * b[2];
-  r.distance_m = dist;
-  r.view = view;
-  return r;
+  return ObservationRay(d0 * t[0] + d1 * t[1] + d2 * t[2], d0 * b[0] + d1 * b[1] + d2 * b[2], dist, view);
 }
 
 }  // namespace reconplan

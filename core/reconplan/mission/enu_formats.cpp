@@ -127,7 +127,7 @@ std::string colmap_cameras_txt(const Camera& camera) {
       camera.width_px, camera.height_px, f, f, 0.5 * camera.width_px, 0.5 * camera.height_px);
 }
 
-std::string colmap_images_txt(const MissionContext& ctx) {
+std::string colmap_images_txt(const MissionContext& ctx, std::string_view image_extension) {
   std::size_t count = 0;
   for (const auto& f : ctx.trajectory.flights) count += f.views.size();
   std::string out = fmt::format(
@@ -144,8 +144,8 @@ std::string colmap_images_txt(const MissionContext& ctx) {
       q.normalize();
       if (q.w() < 0) q.coeffs() = -q.coeffs();  // COLMAP's convention: QW >= 0
       const Vec3d t = cam_from_world.translation();
-      out += fmt::format("{} {:.12g} {:.12g} {:.12g} {:.12g} {:.10g} {:.10g} {:.10g} 1 view_{:05d}.jpg\n\n", id++, q.w(),
-                         q.x(), q.y(), q.z(), t.x(), t.y(), t.z(), v);
+      out += fmt::format("{} {:.12g} {:.12g} {:.12g} {:.12g} {:.10g} {:.10g} {:.10g} 1 view_{:05d}{}\n\n", id++, q.w(),
+                         q.x(), q.y(), q.z(), t.x(), t.y(), t.z(), v, image_extension);
     }
   }
   return out;

@@ -7,6 +7,7 @@
 // point, i.e. z − home_ground_z; KML and GeoJSON use ellipsoidal heights.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -53,7 +54,9 @@ nlohmann::json views_json(const MissionContext& ctx);
 std::string trajectory_csv(const MissionContext& ctx);
 nlohmann::json trajectory_json(const MissionContext& ctx);
 std::string colmap_cameras_txt(const Camera& camera);
-std::string colmap_images_txt(const MissionContext& ctx);
+/// `image_extension` names the photo files view_NNNNN<extension> (NNNNN: index in ctx.views):
+/// ".jpg" for a drone's photos, ".png" for the benchmark's rendered images.
+std::string colmap_images_txt(const MissionContext& ctx, std::string_view image_extension = ".jpg");
 std::string colmap_points3d_txt();
 
 // Geodetic outputs: throw Error if ctx.geodetic is null (callers skip them instead).

@@ -48,10 +48,14 @@ void MissionOptions::check() const {
 MissionOptions MissionOptions::from_config(const ConfigNode& section) {
   ParameterSchema schema;
   schema.text("flavour", "px4").one_of({"px4", "ardupilot", "both"}).describe("QGroundControl plan flavour");
+  schema.text("colmap_image_extension", ".jpg")
+      .one_of({".jpg", ".JPG", ".jpeg", ".JPEG", ".png", ".PNG", ".tif", ".TIF", ".tiff", ".TIFF", ".dng", ".DNG"})
+      .describe("extension of the photo files named in colmap/images.txt (view_NNNNN<extension>)");
   const ParameterSet params = bind_parameters(schema, section, "mission", {"geodetic_origin", "formats"});
   MissionOptions o;
   const std::string flavour = params.get_string("flavour");
   o.flavours = flavour == "both" ? std::vector<std::string>{"px4", "ardupilot"} : std::vector<std::string>{flavour};
+  o.colmap_image_extension = params.get_string("colmap_image_extension");
   if (!section.is_map()) return o;
 
   if (const ConfigNode* formats = section.find("formats")) {

@@ -5,6 +5,7 @@
 //     formats: all        # or a list of: views_csv views_json trajectory_csv trajectory_json
 //                         #   qgc kml geojson litchi colmap
 //     flavour: px4        # QGroundControl plans for px4, ardupilot or both
+//     colmap_image_extension: .jpg   # photo file names in colmap/images.txt (DJI: .JPG)
 // qgc, kml, geojson and litchi need the geodetic origin; without one they are skipped (logged).
 #include <optional>
 #include <string>
@@ -19,6 +20,8 @@ struct MissionOptions {
   std::optional<GeodeticOrigin> geodetic_origin;
   std::vector<std::string> formats = all_formats();
   std::vector<std::string> flavours = {"px4"};  ///< "px4" and/or "ardupilot"
+  /// colmap/images.txt names photo k view_NNNNN<extension>: match the camera's files.
+  std::string colmap_image_extension = ".jpg";
 
   static const std::vector<std::string>& all_formats();
   /// Formats that need latitude and longitude.

@@ -93,7 +93,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
       out.write("trajectory.json", trajectory_json(ctx).dump(1) + "\n");
     } else if (format == "colmap") {
       out.write("colmap/cameras.txt", colmap_cameras_txt(camera));
-      out.write("colmap/images.txt", colmap_images_txt(ctx));
+      out.write("colmap/images.txt", colmap_images_txt(ctx, mission.colmap_image_extension));
       out.write("colmap/points3D.txt", colmap_points3d_txt());
     } else if (format == "qgc") {
       for (std::size_t f = 0; f < trajectory.flights.size(); ++f) {

@@ -198,7 +198,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
       problem.camera = camera;
       problem.max_view_distance_m = session->max_distance_m();
       problem.initial_views = views;
-      problem.scene_bounds = bounding_box(proxy.mesh).cast<double>();
+      problem.scene_bounds = session->area().bounds;  // the initial network's footprint: baselines match it
       problem.samples = &session->samples;
       problem.seed = seed;
       problem.threads = session->options.threads;

@@ -143,7 +143,30 @@ CpuBackend::Filter CpuBackend::frustum_filter(const ViewPose& pose) const {
   f.rotation = camera_rotation(pose);
   for (int a = 0; a < 3; ++a) f.axis[a] = f.rotation.forward[a];
   f.cos_cone = static_cast<float>(std::cos(half_diagonal_rad_));
+  // Outward plane normals in camera coordinates (x right, y down, z forward), mapped to the world
+  // by the transposed rotation: n_world = n.x·right + n.y·down + n.z·forward.
+  const float tw = frustum_.tan_half_width, th = frustum_.tan_half_height;
+  const float camera_normals[5][3] = {{1, 0, -tw}, {-1, 0, -tw}, {0, 1, -th}, {0, -1, -th}, {0, 0, -1}};
+  for (int i = 0; i < 5; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      f.planes[i][a] = camera_normals[i][0] * f.rotation.right[a] + camera_normals[i][1] * f.rotation.down[a] +
+                       camera_normals[i][2] * f.rotation.forward[a];
+    }
+  }
   return f;
+}
+
+bool CpuBackend::cell_outside_frustum(const Filter& f, std::uint32_t cell) const {
+  // The box is outside a plane if even its corner nearest the frustum is: n·(c − o) − Σ|n_a|·e_a > 0.
+  const Box3f& box = grid_->cell_box(cell);
+  const Vec3f c = box.center() - f.centre;
+  const Vec3f e = 0.5f * box.diagonal();
+  for (const auto& n : f.planes) {
+    const float nearest = n[0] * c.x() + n[1] * c.y() + n[2] * c.z() -
+                          (std::fabs(n[0]) * e.x() + std::fabs(n[1]) * e.y() + std::fabs(n[2]) * e.z());
+    if (nearest > 1e-4f) return true;
+  }
+  return false;
 }
 
 std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vector<RTCRay>* rays_out) const {
@@ -156,7 +179,9 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
   kept.reserve(cells.size());
   for (std::uint32_t c : cells) {
     if (f.only_open && open_in_cell_[c] == 0) continue;
-    if (cone_cull) {
+    if (f.shape == Filter::Shape::Frustum) {
+      if (cell_outside_frustum(f, c)) continue;
+    } else if (cone_cull) {
       const Box3f& box = grid_->cell_box(c);
       const Vec3f d = box.center() - f.centre;
       const double dist = d.norm(), radius = 0.5 * box.diagonal().norm();

@@ -65,7 +65,12 @@ class CpuBackend final : public Backend {
     float cos_cone = -1.0f;      ///< Cone and cell culling
     float min_uz = -1.0f, max_uz = 1.0f;  ///< ElevationBand: z of the unit direction camera → sample
     bool only_open = false;      ///< skip samples with h ≥ h_max (their gain is 0 whatever happens)
+    /// Frustum: world-space normals of its four side planes and its image plane, pointing out of
+    /// it; a point p is outside if planes[i]·(p − centre) > 0 for some i (cell culling).
+    float planes[5][3] = {};
   };
+  /// True if no point of the cell can lie inside the filter's frustum.
+  bool cell_outside_frustum(const Filter& f, std::uint32_t cell) const;
   Filter frustum_filter(const ViewPose& pose) const;
   /// Internal ids (ascending) of the unoccluded samples passing the filter.
   std::vector<std::uint32_t> gather_visible(const Filter& filter, std::vector<RTCRay>* rays_out = nullptr) const;

@@ -266,7 +266,7 @@ TEST(CpuBackend, CandidatesAreIndependentAndBatchedLikeSingle) {
   EXPECT_GT(stats["rays_cast"].get<std::uint64_t>(), 0u);
 }
 
-TEST(CpuBackend, ObservationMemoryStaysNearSixteenBytesPerRay) {
+TEST(CpuBackend, ObservationMemoryStaysWithinSixteenBytesPerRay) {
   // 36 nadir views 4 m apart: each sample is seen by about 16 of them.
   auto e = make_engine(testing::town(), 4.0, 40.0);
   std::vector<ViewPose> views;
@@ -279,10 +279,11 @@ TEST(CpuBackend, ObservationMemoryStaysNearSixteenBytesPerRay) {
   auto spare_bound = [&] {
     std::size_t lists = 0, rays = 0;
     for (std::uint32_t n : e->backend->observation_counts()) lists += n > 0, rays += n;
-    return 16.0 * (1.0 + double(lists) / rays);
+    return double(sizeof(ObservationRay)) * (1.0 + double(lists) / rays);
   };
-  EXPECT_GE(per_ray, 16.0);
+  EXPECT_GE(per_ray, double(sizeof(ObservationRay)));
   EXPECT_LE(per_ray, spare_bound() * 1.001);
+  EXPECT_LE(per_ray, 16.0);  // the engine's memory target (issue 3)
   // Moving views around keeps the slack small (holes are compacted away).
   for (std::uint32_t id = 0; id < 36; ++id) {
     e->backend->deactivate_views({&id, 1});
@@ -292,6 +293,7 @@ TEST(CpuBackend, ObservationMemoryStaysNearSixteenBytesPerRay) {
   }
   const EngineFigures g = e->backend->figures();
   EXPECT_LT(double(g.observation_bytes) / g.num_observation_rays, spare_bound() * 1.06);
+  EXPECT_LE(double(g.observation_bytes) / g.num_observation_rays, 16.0);
 }
 
 TEST(CpuBackend, BadCallsGiveClearErrors) {

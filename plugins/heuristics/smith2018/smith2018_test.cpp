@@ -68,7 +68,8 @@ TEST(Smith2018, PairFunctionReadsGeometryFromRays) {
   EXPECT_FLOAT_EQ(h->pair_contribution(a, b), h->pair_contribution(b, a));
   // Opposite azimuths: α = 40° (10° + 30°).
   const ObservationRay c = ray(30, 180, 10.0f, 2);
-  EXPECT_NEAR(h->pair_contribution(a, c), smith2018::contribution(40 * kDeg, 10.0f, std::cos(30 * kDeg), {}), 1e-5);
+  // (Rays store their directions to 1/32767, observation.h: α is off by up to ~4e-5 rad here.)
+  EXPECT_NEAR(h->pair_contribution(a, c), smith2018::contribution(40 * kDeg, 10.0f, std::cos(30 * kDeg), {}), 1e-4);
   // Beyond d_max nothing.
   EXPECT_EQ(h->pair_contribution(a, ray(30, 0, 51.0f, 3)), 0.0f);
 }
@@ -88,7 +89,7 @@ TEST(Smith2018, SampleValuesSumPairsAndGainsSkipTheSameView) {
   EXPECT_EQ(values[1], 0.0f);  // one ray has no pair
 
   const ObservationRay added = ray(15, 30, 25, 7);
-  const RayGainQuery queries[] = {{0, added}, {0, {added.dir_x, added.dir_y, added.distance_m, 1}}, {1, added}};
+  const RayGainQuery queries[] = {{0, added}, {0, {added.dir_x(), added.dir_y(), added.distance_m, 1}}, {1, added}};
   std::vector<float> gains(3);
   h->ray_gains(lists, queries, gains);
   EXPECT_NEAR(gains[0], h->pair_contribution(added, rays[0]) + h->pair_contribution(added, rays[1]) +
