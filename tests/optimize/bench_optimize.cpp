@@ -1,6 +1,7 @@
 // bench_optimize: the figures of the optimizer comparison (issue 6) — not a test.
 //
-// On each scene preset, at equal view count: O, the fraction of samples with h ≥ h_max and the
+// On each scene preset, planned as `reconplan plan` plans it (proxy and planning surface from the
+// config, by default the simulated nadir capture), at equal view count: O, the fraction of samples with h ≥ h_max and the
 // unseen fraction for the nadir grid (the config's initial_views), the oblique grid of the same
 // count (paper Fig. 11), and the optimizers started from the nadir grid, with wall time,
 // iterations and candidate evaluations.
@@ -17,6 +18,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,10 +28,13 @@
 #include "reconplan/airspace/min_distance_airspace.h"
 #include "reconplan/config/config_node.h"
 #include "reconplan/optimize/optimizer.h"
+#include "reconplan/pipeline/planning_surface.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/initial_views.h"
 #include "reconplan/planning/initial_views_config.h"
 #include "reconplan/plugin/plugin_registry.h"
+#include "reconplan/proxy/proxy_builder.h"
+#include "reconplan/scene/scene_config.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -81,9 +86,17 @@ nlohmann::json bench_scene(const std::string& scene, const BenchOptions& o, cons
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
   const ConfigNode root = default_config(sets);
   const Camera camera = camera_preset(root.at("camera").at("preset").as_string());
-  auto session = make_engine_session(scene_mesh_from_config(root), camera, root, registry);
+  // What `reconplan plan` plans on: the config's proxy (by default the simulated nadir capture of
+  // the preset), sampled on its planning surface; the airspace keeps its distance to the proxy.
+  const proxy::ProxyOptions proxy_opts = proxy::proxy_options(bind_parameters(proxy_schema(), section(root, "proxy"), "proxy"));
+  std::optional<UrbanScene> ground_truth;
+  if (proxy_opts.source == proxy::ProxySource::NadirCapture) {
+    ground_truth = make_scene(bind_parameters(scene_schema(), section(root, "scene"), "scene"));
+  }
+  const proxy::Proxy proxy = proxy::build_proxy(proxy_opts, ground_truth ? &ground_truth->mesh : nullptr);
+  auto session = make_engine_session(planning_surface(proxy, proxy_opts), camera, root, registry);
   const MinDistanceAirspace airspace(
-      session->proxy, min_distance_airspace_options(bind_parameters(airspace_schema(), section(root, "airspace"), "airspace")));
+      proxy.mesh, min_distance_airspace_options(bind_parameters(airspace_schema(), section(root, "airspace"), "airspace")));
   const ParameterSet ivp = bind_parameters(initial_views_schema(), section(root, "initial_views"), "initial_views");
   const InitialNetwork nadir = make_initial_views(ivp, session->area(), camera, &airspace);
   const std::uint64_t seed = root.has("seed") ? static_cast<std::uint64_t>(root.at("seed").as_int()) : 1;

@@ -120,6 +120,48 @@ TEST_P(SimplexSteps, ConvergesOnRosenbrockWithFewerEvaluationsPerStep) {
 
 INSTANTIATE_TEST_SUITE_P(Steps, SimplexSteps, ::testing::Values(1, 3));
 
+TEST_P(SimplexSteps, SpeculativeTrialsTakeTheSameStepsInOneAskPerRound) {
+  // Two searches from the same stream, one asking its trial points speculatively: after every
+  // round their vertices are bit for bit the same, inside a box airspace that cuts some trials.
+  const test::BoxAirspace airspace(-3.0, 0.8);  // Rosenbrock's minimum (1, 1, 1) lies outside
+  const LocalSearchContext ctx{&airspace, 1.0};
+  SimplexSearchOptions plain = analytic_options(), speculative = analytic_options();
+  plain.steps_per_round = speculative.steps_per_round = GetParam();
+  speculative.speculative_trials = true;
+  std::mt19937_64 rng_a(21), rng_b(21);
+  SimplexSearch a(Vec3d(-1, 0.5, 0), ctx, plain, rng_a), b(Vec3d(-1, 0.5, 0), ctx, speculative, rng_b);
+  auto run_round = [&](SimplexSearch& s, const Vec3d& pos, int round, std::size_t& asks, std::size_t& evaluations) {
+    std::mt19937_64 r(round);
+    s.begin_round(pos, r);
+    for (auto pts = s.ask(); !pts.empty(); pts = s.ask()) {
+      ++asks;
+      std::vector<CandidateCost> costs(pts.size());
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        costs[i].clearance = airspace.clearance(pts[i]);
+        costs[i].cost = costs[i].clearance > 0 ? test::rosenbrock(pts[i]) : std::numeric_limits<double>::infinity();
+        evaluations += costs[i].clearance > 0;
+      }
+      s.tell(costs);
+    }
+  };
+  Vec3d pos(-1, 0.5, 0);
+  std::size_t asks_a = 0, asks_b = 0, evals_a = 0, evals_b = 0;
+  for (int round = 0; round < 300; ++round) {
+    run_round(a, pos, round, asks_a, evals_a);
+    run_round(b, pos, round, asks_b, evals_b);
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(a.vertices()[i], b.vertices()[i]) << "round " << round << " vertex " << i;
+    pos = a.vertices()[0];
+  }
+  EXPECT_EQ(a.resets(), b.resets());
+  if (GetParam() == 1) {
+    EXPECT_EQ(asks_b, 300u);  // one backend call per round
+    EXPECT_GT(asks_a, 2 * asks_b);
+  } else {
+    EXPECT_LT(asks_b, asks_a);
+  }
+  EXPECT_GT(evals_b, evals_a);
+}
+
 TEST(SimplexSearch, ACollapsedSimplexIsRecreatedAroundTheView) {
   SimplexSearchOptions o;
   o.initial_edge_m = 1.0;

@@ -21,11 +21,13 @@ ViewSchedulerOptions limited(std::uint64_t iterations) {
   return o;
 }
 
-TEST(ViewScheduler, EveryAcceptedMoveLowersTheObjectiveWhenItIsAccepted) {
+class AcceptedMoves : public ::testing::TestWithParam<SimplexStrategy::Speculation> {};
+
+TEST_P(AcceptedMoves, EveryAcceptedMoveLowersTheObjectiveWhenItIsAccepted) {
   AnalyticProblem p;
   ViewSchedulerOptions o = limited(150);
   o.max_views_per_set = 1;  // one move per round: the round's change is the move's change
-  ViewScheduler s(o, simplex());
+  ViewScheduler s(o, std::make_shared<SimplexStrategy>(0.1, 0.002, 1.0, 1, GetParam()));
   s.set_record_rounds(true);
   s.setup(p.problem);
   const double initial = p.backend->objective();
@@ -45,6 +47,23 @@ TEST(ViewScheduler, EveryAcceptedMoveLowersTheObjectiveWhenItIsAccepted) {
   EXPECT_LT(result.history.back().objective, initial);
   EXPECT_EQ(result.iterations, 150u);
   EXPECT_EQ(result.termination_reason, "max_iterations");
+}
+
+INSTANTIATE_TEST_SUITE_P(Speculation, AcceptedMoves,
+                         ::testing::Values(SimplexStrategy::Speculation::Off, SimplexStrategy::Speculation::On));
+
+TEST(SimplexStrategy, AutoSpeculatesOnlyForBackendsPreferringWideBatches) {
+  const SimplexStrategy strategy(0.1, 0.002, 1.0, 1, SimplexStrategy::Speculation::Auto);
+  for (bool wide : {false, true}) {
+    LocalSearchContext ctx;
+    ctx.max_view_distance_m = 50.0;
+    ctx.wide_batches = wide;
+    std::mt19937_64 rng(4);
+    auto search = strategy.create(Vec3d(0, 0, 30), ctx, rng);
+    search->begin_round(Vec3d(0, 0, 30), rng);
+    const std::size_t asked = search->ask().size();
+    if (wide) EXPECT_GT(asked, 4u); else EXPECT_EQ(asked, 4u);  // vertices (+ trial points)
+  }
 }
 
 TEST(ViewScheduler, IndependentSetsAreFarApartAndTheirGainsAddUp) {

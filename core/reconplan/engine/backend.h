@@ -123,6 +123,9 @@ class Backend {
   /// evaluated against the same state.
   virtual void evaluate_candidates(std::span<const CandidateQuery> queries,
                                    std::span<CandidateResult> results) = 0;
+  /// True if a call with many candidates costs about as much as one with a few (a GPU: per-call
+  /// latency dominates), so that optimizers should rather ask for more candidates per call.
+  virtual bool prefers_wide_batches() const { return false; }
   /// ΔO if the given active view were deactivated (≥ 0 for a useful view).
   virtual double removal_delta(std::uint32_t id) = 0;
 

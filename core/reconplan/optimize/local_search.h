@@ -31,6 +31,9 @@ namespace reconplan {
 struct LocalSearchContext {
   const Airspace* airspace = nullptr;
   double max_view_distance_m = 0.0;  ///< d_max of the heuristic (scale of a view's reach)
+  /// The backend evaluates wide batches of candidates about as fast as narrow ones (a GPU):
+  /// a strategy may then ask for more points at once to save backend calls.
+  bool wide_batches = false;
 };
 
 /// The cost of one asked position.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
 
 #include "reconplan/util/error.h"
 
@@ -59,8 +60,10 @@ void SimplexSearch::create_around(const Vec3d& centre, std::mt19937_64& rng) {
     }
     if (n_safe > best_safe) { best_safe = n_safe; best = cand; }
   }
+  // (A view hugging the boundary may need many halvings; the centre itself is safe.)
   for (Vec3d& p : best) {
-    for (int halving = 0; halving < 8 && !safe(p); ++halving) p = centre + 0.5 * (p - centre);
+    for (int halving = 0; halving < 40 && !safe(p); ++halving) p = centre + 0.5 * (p - centre);
+    if (!safe(p)) p = centre;
   }
   v_ = best;
   f_.fill(std::numeric_limits<double>::infinity());
@@ -92,15 +95,58 @@ void SimplexSearch::begin_round(const Vec3d& current_position, std::mt19937_64& 
   phase_ = Phase::Evaluate;  // the objective changed since the last round: re-evaluate first
 }
 
-void SimplexSearch::skip_unreachable() {
-  while (phase_ != Phase::Done && phase_ != Phase::Evaluate &&
-         (trial_ - round_centre_).norm() > round_reach_) {
-    const CandidateCost unreachable{std::numeric_limits<double>::infinity(), -1.0};
-    tell(std::span<const CandidateCost>(&unreachable, 1));
+void SimplexSearch::feed_known_costs() {
+  while (phase_ != Phase::Done && phase_ != Phase::Evaluate) {
+    CandidateCost known{std::numeric_limits<double>::infinity(), -1.0};
+    if (within_reach(trial_)) {
+      if (!speculation_valid_) return;
+      const double c = speculative_cost_[worst_][static_cast<int>(phase_) - 1];
+      if (std::isnan(c)) return;  // (not asked: cannot happen for the first step's trials)
+      known.cost = c;
+    }
+    tell(std::span<const CandidateCost>(&known, 1));
   }
 }
 
+Vec3d SimplexSearch::trial_point(Phase kind, const Vec3d& hpc, const Vec3d& w) {
+  switch (kind) {
+    case Phase::Reflect: return hpc + (hpc - w);
+    case Phase::Expand: return hpc + 2.0 * (hpc - w);
+    case Phase::ContractOutside: return hpc + 0.5 * (hpc - w);
+    case Phase::ContractInside: return hpc - 0.5 * (hpc - w);
+    default: throw Error("SimplexSearch::trial_point: not a trial phase");
+  }
+}
+
+Vec3d SimplexSearch::centroid_without(int worst) const {
+  Vec3d sum = Vec3d::Zero();
+  for (int i = 0; i < 4; ++i) {
+    if (i != worst) sum += v_[i];
+  }
+  return sum / 3.0;
+}
+
+std::vector<Vec3d> SimplexSearch::evaluation_points() {
+  std::vector<Vec3d> points(v_.begin(), v_.end());
+  speculative_asked_.clear();
+  const bool first_step = steps_left_ == options_.steps_per_round;
+  if (!options_.speculative_trials || !first_step) return points;
+  for (int w = 0; w < 4; ++w) {
+    const Vec3d hpc = centroid_without(w);
+    for (int k = 0; k < kTrialKinds; ++k) {
+      const Phase kind = static_cast<Phase>(k + 1);
+      const Vec3d p = trial_point(kind, hpc, v_[w]);
+      if (!within_reach(p)) continue;                    // costs +inf without an evaluation
+      if (kind == Phase::Expand && !safe(p)) continue;   // never evaluated: the reflection is kept
+      points.push_back(p);
+      speculative_asked_.push_back({w, k});
+    }
+  }
+  return points;
+}
+
 void SimplexSearch::step_done() {
+  speculation_valid_ = false;  // the speculative costs belong to the round's first vertex set
   --steps_left_;
   if (steps_left_ <= 0 || all_infeasible_) {
     phase_ = Phase::Done;
@@ -122,16 +168,16 @@ void SimplexSearch::start_step() {
     phase_ = Phase::Done;
     return;
   }
-  hpc_ = (v_[order[0]] + v_[order[1]] + v_[order[2]]) / 3.0;
-  refl_ = hpc_ + (hpc_ - v_[worst_]);
+  hpc_ = centroid_without(worst_);
+  refl_ = trial_point(Phase::Reflect, hpc_, v_[worst_]);
   trial_ = refl_;
   phase_ = Phase::Reflect;
-  skip_unreachable();
+  feed_known_costs();
 }
 
 std::vector<Vec3d> SimplexSearch::ask() {
   switch (phase_) {
-    case Phase::Evaluate: return {v_.begin(), v_.end()};
+    case Phase::Evaluate: return evaluation_points();
     case Phase::Reflect:
     case Phase::Expand:
     case Phase::ContractOutside:
@@ -157,8 +203,15 @@ void SimplexSearch::tell(std::span<const CandidateCost> costs) {
   };
   switch (phase_) {
     case Phase::Evaluate: {
-      if (costs.size() != 4) throw Error("SimplexSearch::tell: expected 4 vertex costs");
+      if (costs.size() != 4 + speculative_asked_.size()) {
+        throw Error("SimplexSearch::tell: expected " + std::to_string(4 + speculative_asked_.size()) + " costs");
+      }
       for (int i = 0; i < 4; ++i) f_[i] = costs[i].cost;
+      for (auto& row : speculative_cost_) row.fill(std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t k = 0; k < speculative_asked_.size(); ++k) {
+        speculative_cost_[speculative_asked_[k][0]][speculative_asked_[k][1]] = costs[4 + k].cost;
+      }
+      speculation_valid_ = !speculative_asked_.empty();
       costs_valid_ = true;
       start_step();
       return;
@@ -166,7 +219,7 @@ void SimplexSearch::tell(std::span<const CandidateCost> costs) {
     case Phase::Reflect: {
       f_refl_ = single_cost(costs);
       if (f_refl_ < f_[best_]) {
-        const Vec3d expanded = hpc_ + 2.0 * (hpc_ - v_[worst_]);
+        const Vec3d expanded = trial_point(Phase::Expand, hpc_, v_[worst_]);
         if (safe(expanded)) {
           trial_ = expanded;
           phase_ = Phase::Expand;
@@ -176,10 +229,10 @@ void SimplexSearch::tell(std::span<const CandidateCost> costs) {
       } else if (f_refl_ < f_[lousy_]) {
         accept(refl_, f_refl_);
       } else if (f_refl_ < f_[worst_]) {
-        trial_ = hpc_ + 0.5 * (hpc_ - v_[worst_]);
+        trial_ = trial_point(Phase::ContractOutside, hpc_, v_[worst_]);
         phase_ = Phase::ContractOutside;
       } else {
-        trial_ = hpc_ - 0.5 * (hpc_ - v_[worst_]);
+        trial_ = trial_point(Phase::ContractInside, hpc_, v_[worst_]);
         phase_ = Phase::ContractInside;
       }
       break;
@@ -201,7 +254,7 @@ void SimplexSearch::tell(std::span<const CandidateCost> costs) {
     }
     case Phase::Done: throw Error("SimplexSearch::tell called after the round ended");
   }
-  skip_unreachable();
+  feed_known_costs();
 }
 
 double SimplexSearch::reach_m(const Vec3d& current_position) const {
@@ -220,11 +273,12 @@ nlohmann::json SimplexSearch::state() const {
 }
 
 SimplexStrategy::SimplexStrategy(double initial_edge_fraction, double min_edge_fraction, double max_edge_fraction,
-                                 int steps_per_round)
+                                 int steps_per_round, Speculation speculation)
     : initial_edge_fraction_(initial_edge_fraction),
       min_edge_fraction_(min_edge_fraction),
       max_edge_fraction_(max_edge_fraction),
-      steps_per_round_(steps_per_round) {
+      steps_per_round_(steps_per_round),
+      speculation_(speculation) {
   if (!(initial_edge_fraction > 0.0) || !(min_edge_fraction > 0.0) || !(max_edge_fraction > min_edge_fraction)) {
     throw ConfigError("simplex: simplex size fractions must satisfy 0 < min < max and initial > 0");
   }
@@ -239,6 +293,7 @@ std::unique_ptr<ViewSearch> SimplexStrategy::create(const Vec3d& initial_positio
   o.min_edge_m = min_edge_fraction_ * d;
   o.max_edge_m = std::max(max_edge_fraction_ * d, 2.0 * o.initial_edge_m);
   o.steps_per_round = steps_per_round_;
+  o.speculative_trials = speculation_ == Speculation::On || (speculation_ == Speculation::Auto && context.wide_batches);
   return std::make_unique<SimplexSearch>(initial_position, context, o, rng);
 }
 

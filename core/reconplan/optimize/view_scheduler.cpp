@@ -88,7 +88,7 @@ void ViewScheduler::setup(const OptimizationProblem& problem) {
 }
 
 void ViewScheduler::create_search(std::uint32_t id, std::uint64_t salt) {
-  LocalSearchContext context{problem_.airspace, problem_.max_view_distance_m};
+  LocalSearchContext context{problem_.airspace, problem_.max_view_distance_m, problem_.backend->prefers_wide_batches()};
   auto rng = derive_stream(problem_.seed, StreamPurpose::ViewCreation, id, salt);
   views_[id].search = strategy_->create(problem_.backend->view(id).position, context, rng);
 }

@@ -156,10 +156,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     auto backend = select_backend(registry, section(root, "backend"));
     // Samples go on what a camera can see; the whole closed proxy still occludes (see
     // planning_surface.h). Only height-map proxies carry the artificial bottom and skirt faces.
-    const bool height_map_proxy = proxy_opts.remesh || proxy_opts.source == proxy::ProxySource::NadirCapture ||
-                                  proxy_opts.source == proxy::ProxySource::PointCloud ||
-                                  proxy_opts.source == proxy::ProxySource::Dsm;
-    TriangleMesh surface = height_map_proxy ? height_map_planning_surface(proxy.mesh) : proxy.mesh;
+    TriangleMesh surface = planning_surface(proxy, proxy_opts);
     session = make_engine_session(std::move(surface), camera, sampling, engine, std::move(heuristic), std::move(backend));
     return session->describe();
   });

@@ -41,4 +41,10 @@ TriangleMesh height_map_planning_surface(const TriangleMesh& proxy) {
   return surface;
 }
 
+TriangleMesh planning_surface(const proxy::Proxy& proxy, const proxy::ProxyOptions& options) {
+  const bool height_map = options.remesh || options.source == proxy::ProxySource::NadirCapture ||
+                          options.source == proxy::ProxySource::PointCloud || options.source == proxy::ProxySource::Dsm;
+  return height_map ? height_map_planning_surface(proxy.mesh) : proxy.mesh;
+}
+
 }  // namespace reconplan

@@ -30,6 +30,7 @@ class CudaBackend final : public Backend {
 
   void setup(const EngineScene& scene) override;
   std::string description() const override;
+  bool prefers_wide_batches() const override { return true; }
 
   void set_views(std::span<const ViewPose> views) override;
   std::uint32_t add_view(const ViewPose& pose) override;

@@ -11,6 +11,10 @@
 // | steps_per_round        | int  | 1       | Nelder-Mead steps per round (1: the paper's schedule;   |
 // |                        |      |         | more reuse the round's vertex costs, fewer evaluations  |
 // |                        |      |         | per step; 3 helped on goth1-like, not on town-small)    |
+// | speculative_trials     | text | auto    | ask each round's possible trial points with the vertices|
+// |                        |      |         | in one backend call (same steps, ~3x the evaluations,   |
+// |                        |      |         | a third of the calls): on, off, auto (on for backends   |
+// |                        |      |         | that prefer wide batches: cuda)                         |
 // | max_iterations         | int  | 0       | views optimized before stopping; 0 = no limit           |
 // | max_time_s             | real | 0       | wall time limit; 0 = none                               |
 // | convergence_window     | int  | 100     | K: iterations over which the gain is summed             |
@@ -26,6 +30,7 @@
 // | add_candidates         | int  | 32      | candidate views per addition batch                      |
 // | add_standoff_fraction  | real | 0.5     | candidate distance from a deficient sample, · d_max     |
 #include <memory>
+#include <string>
 
 #include "reconplan/optimize/scheduled_optimizer.h"
 #include "reconplan/optimize/simplex_search.h"
@@ -44,6 +49,9 @@ class SimplexOptimizer final : public ScheduledOptimizer {
         .describe("a simplex whose longest edge falls below this fraction of d_max is re-created");
     s.integer("steps_per_round", 1).range(1, 100)
         .describe("Nelder-Mead steps per round (1: the paper); more steps reuse the round's vertex costs");
+    s.text("speculative_trials", "auto").one_of({"auto", "on", "off"})
+        .describe("evaluate a round's possible trial points together with the vertices (one backend call per round "
+                  "instead of three, about 3x the evaluations); auto: on for backends preferring wide batches (cuda)");
     add_view_scheduler_parameters(s);
     return s;
   }
@@ -59,7 +67,12 @@ class SimplexOptimizer final : public ScheduledOptimizer {
       params.fail("min_size_fraction", "min_size_fraction must be below simplex_size_fraction (" +
                                            std::to_string(initial) + ")");
     }
-    return std::make_shared<SimplexStrategy>(initial, minimum, 1.0, static_cast<int>(params.get_int("steps_per_round")));
+    const std::string speculation = params.get_string("speculative_trials");
+    const auto mode = speculation == "on"    ? SimplexStrategy::Speculation::On
+                      : speculation == "off" ? SimplexStrategy::Speculation::Off
+                                             : SimplexStrategy::Speculation::Auto;
+    return std::make_shared<SimplexStrategy>(initial, minimum, 1.0, static_cast<int>(params.get_int("steps_per_round")),
+                                             mode);
   }
 };
 
