@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
   for (auto& command : table) {
     CLI::App* sub = app.add_subcommand(command.name, command.description);
+    sub->fallthrough();  // -v / -q work after the subcommand too (`reconplan plan -q`)
     runners.emplace_back(sub, command.setup(*sub));
   }
 

@@ -216,6 +216,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
       json["figures"] = figures_json(backend.figures(), h_max);
       json["outputs"] = write_evaluation_outputs(out, "", session->samples, backend.sample_values(), h_max);
       json["outputs"].update(write_objective_history(out, result));
+      // The engine's own counters (time in candidate evaluations and updates, rays, memory; for
+      // the cuda backend the device memory peak), so a slow stage can be told apart.
+      json["backend_statistics"] = backend.statistics();
       return json;
     });
   }

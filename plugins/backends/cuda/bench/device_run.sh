@@ -6,13 +6,17 @@
 #   tests      the plugin's GoogleTest binary (bin/test_backend_cuda, copied into the bundle)
 #   rays       reconplan_cuda_ray_bench: brute-force check, then rays/s on a ~1M-triangle city
 #   engine     reconplan bench-engine on goth1-dense (~1M triangles) for cuda and for cpu
-#   plan-cuda  reconplan plan on goth1-like with the cuda backend (time per stage in summary.json)
-#   plan-cpu   the same with the cpu backend (all CPU cores), as the reference objective
+#   plan-cuda  reconplan plan -c configs/paper-goth1.yaml (the paper's goth1 setting) on the cuda
+#              backend until converged (at most 240 s), sampling GPU utilisation every 0.5 s;
+#              time per stage and the backend's counters (device memory peak) in summary.json
+#   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
+#   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
 set -uo pipefail
 bundle=$1
 out=$2
 shift 2
 export PATH="$bundle/bin:$PATH"
+configs="$bundle/share/reconplan/configs"
 mkdir -p "$out"
 run() {  # run NAME TIMEOUT_S CMD...: output to $out/NAME.log, status and wall time to run.log
   local name=$1 limit=$2
@@ -27,7 +31,9 @@ run() {  # run NAME TIMEOUT_S CMD...: output to $out/NAME.log, status and wall t
   tee -a "$out/run.log"
 for step in "$@"; do
   case "$step" in
-    tests) run tests 240 "$bundle/bin/test_backend_cuda" --gtest_color=no ;;
+    tests)
+      run tests 240 "$bundle/bin/test_backend_cuda" --gtest_color=no
+      grep -B2 -A14 -E "Failure|^O: |^candidates: " "$out/tests.log" | head -150 ;;
     rays) run rays 240 reconplan_cuda_ray_bench --triangles 1000000 --reps 5 ;;
     engine)
       run engine_cuda 240 reconplan bench-engine --scene goth1-dense --backend cuda --batch 512 --moves 20 \
@@ -35,10 +41,19 @@ for step in "$@"; do
       run engine_cpu 300 reconplan bench-engine --scene goth1-dense --backend cpu --batch 512 --moves 4 \
         --repetitions 1 -o "$out/engine_cpu.json" ;;
     plan-cuda)
-      run plan_cuda 300 reconplan plan --set scene.preset=goth1-like --set backend.plugin=cuda -o /tmp/plan_cuda
+      nvidia-smi --query-gpu=timestamp,utilization.gpu,memory.used --format=csv,noheader -lms 500 >"$out/gpu_util.csv" &
+      smi=$!
+      run plan_cuda 300 reconplan plan -c "$configs/paper-goth1.yaml" --set backend.plugin=cuda \
+        --set optimizer.max_time_s=240 -o /tmp/plan_cuda
+      kill "$smi" 2>/dev/null
       cp /tmp/plan_cuda/summary.json "$out/plan_cuda_summary.json" 2>/dev/null ;;
+    plan-nospec)
+      run plan_nospec 120 reconplan plan -c "$configs/paper-goth1.yaml" --set backend.plugin=cuda \
+        --set optimizer.max_time_s=30 --set optimizer.speculative_trials=off -o /tmp/plan_nospec
+      cp /tmp/plan_nospec/summary.json "$out/plan_nospec_summary.json" 2>/dev/null ;;
     plan-cpu)
-      run plan_cpu 420 reconplan plan --set scene.preset=goth1-like --set backend.plugin=cpu -o /tmp/plan_cpu
+      run plan_cpu 200 reconplan plan -c "$configs/paper-goth1.yaml" --set backend.plugin=cpu \
+        --set optimizer.max_time_s=120 -o /tmp/plan_cpu
       cp /tmp/plan_cpu/summary.json "$out/plan_cpu_summary.json" 2>/dev/null ;;
     *) echo "device_run: unknown step '$step'" | tee -a "$out/run.log" ;;
   esac
