@@ -62,6 +62,28 @@ struct RayGainQuery {
   ObservationRay ray;
 };
 
+// Products and sums rounded one at a time (never fused into a multiply-add), so that the host and
+// the device compute the same bits for a ray: rays are quantized (1/32767 steps), and a one-ulp
+// difference could otherwise move a ray by a whole step on one backend only. (The host build
+// targets baseline x86-64, which has no FMA to contract into.)
+RECONPLAN_HD float mul_rn(float a, float b) {
+#ifdef __CUDA_ARCH__
+  return __fmul_rn(a, b);
+#else
+  return a * b;
+#endif
+}
+RECONPLAN_HD float add_rn(float a, float b) {
+#ifdef __CUDA_ARCH__
+  return __fadd_rn(a, b);
+#else
+  return a + b;
+#endif
+}
+RECONPLAN_HD float dot3_rn(float a0, float a1, float a2, float b0, float b1, float b2) {
+  return add_rn(add_rn(mul_rn(a0, b0), mul_rn(a1, b1)), mul_rn(a2, b2));
+}
+
 /// Local orthonormal frame of a sample normal n: the local x axis is a deterministic function of n
 /// so that every backend builds identical frames.
 RECONPLAN_HD void local_frame(float nx, float ny, float nz, float* tx, float* bx) {
@@ -69,23 +91,26 @@ RECONPLAN_HD void local_frame(float nx, float ny, float nz, float* tx, float* bx
   float ax = 0.f, ay = 0.f, az = 0.f;
   const float fx = fabsf(nx), fy = fabsf(ny), fz = fabsf(nz);
   if (fx <= fy && fx <= fz) ax = 1.f; else if (fy <= fz) ay = 1.f; else az = 1.f;
-  float t0 = ay * nz - az * ny, t1 = az * nx - ax * nz, t2 = ax * ny - ay * nx;
-  const float inv = 1.0f / sqrtf(t0 * t0 + t1 * t1 + t2 * t2);
-  t0 *= inv; t1 *= inv; t2 *= inv;
+  float t0 = add_rn(mul_rn(ay, nz), -mul_rn(az, ny)), t1 = add_rn(mul_rn(az, nx), -mul_rn(ax, nz)),
+        t2 = add_rn(mul_rn(ax, ny), -mul_rn(ay, nx));
+  const float inv = 1.0f / sqrtf(dot3_rn(t0, t1, t2, t0, t1, t2));
+  t0 = mul_rn(t0, inv); t1 = mul_rn(t1, inv); t2 = mul_rn(t2, inv);
   tx[0] = t0; tx[1] = t1; tx[2] = t2;
-  bx[0] = ny * t2 - nz * t1; bx[1] = nz * t0 - nx * t2; bx[2] = nx * t1 - ny * t0;
+  bx[0] = add_rn(mul_rn(ny, t2), -mul_rn(nz, t1));
+  bx[1] = add_rn(mul_rn(nz, t0), -mul_rn(nx, t2));
+  bx[2] = add_rn(mul_rn(nx, t1), -mul_rn(ny, t0));
 }
 
 /// The observation ray of a sample (position p, unit normal n) seen from camera centre c.
 RECONPLAN_HD ObservationRay make_observation_ray(const float p[3], const float n[3], const float c[3],
                                                  std::uint32_t view) {
-  float d0 = c[0] - p[0], d1 = c[1] - p[1], d2 = c[2] - p[2];
-  const float dist = sqrtf(d0 * d0 + d1 * d1 + d2 * d2);
+  float d0 = add_rn(c[0], -p[0]), d1 = add_rn(c[1], -p[1]), d2 = add_rn(c[2], -p[2]);
+  const float dist = sqrtf(dot3_rn(d0, d1, d2, d0, d1, d2));
   const float inv = dist > 0.f ? 1.0f / dist : 0.f;
-  d0 *= inv; d1 *= inv; d2 *= inv;
+  d0 = mul_rn(d0, inv); d1 = mul_rn(d1, inv); d2 = mul_rn(d2, inv);
   float t[3], b[3];
   local_frame(n[0], n[1], n[2], t, b);
-  return ObservationRay(d0 * t[0] + d1 * t[1] + d2 * t[2], d0 * b[0] + d1 * b[1] + d2 * b[2], dist, view);
+  return ObservationRay(dot3_rn(d0, d1, d2, t[0], t[1], t[2]), dot3_rn(d0, d1, d2, b[0], b[1], b[2]), dist, view);
 }
 
 }  // namespace reconplan
