@@ -55,10 +55,10 @@ void Progress::update(std::uint64_t done, const std::string& status) {
   }
 }
 
-void Progress::finish(const std::string& status) {
+void Progress::finish(const std::string& status, bool complete) {
   std::lock_guard lock(mutex_);
   if (finished_) return;
-  if (total_ > 0) done_ = std::max(done_, total_);
+  if (total_ > 0 && complete) done_ = std::max(done_, total_);
   if (!status.empty()) status_ = status;
   finished_ = true;
   last_draw_ = std::chrono::steady_clock::now();

@@ -18,7 +18,9 @@ class Progress {
 
   /// Thread safe. `status` is shown after the counter, e.g. "O=1234 |U|=12".
   void update(std::uint64_t done, const std::string& status = {});
-  void finish(const std::string& status = {});
+  /// The final line. `complete`: the work is done (the counter shows the total); false for a run
+  /// stopped early (time limit, interruption), whose counter stays where it is.
+  void finish(const std::string& status = {}, bool complete = true);
 
  private:
   void draw(bool final_line);

@@ -133,8 +133,14 @@ class GreedyNbvOptimizer final : public Optimizer {
           {result.iterations, elapsed(), figures.objective, figures.num_unseen, figures.fraction_h_ge_hmax});
       progress.update(pick + 1, "O=" + std::to_string(static_cast<long long>(figures.objective)));
     }
-    progress.finish();
+    const bool complete = result.termination_reason == "view_budget";
+    progress.finish(complete ? std::string() : "stopped: " + result.termination_reason, complete);
     if (result.views.empty()) throw InputError("greedy_nbv: no candidate view sees any sample");
+    if (!complete) {
+      spdlog::warn("greedy_nbv: stopped ({}) after {} of {} views: the plan has fewer views than its budget{}",
+                   result.termination_reason, result.views.size(), budget,
+                   result.termination_reason == "time_limit" ? " (raise optimizer.max_time_s or lower max_candidates)" : "");
+    }
     result.details = {{"candidates", positions.size()}, {"grid_spacing_m", spacing}, {"budget", budget}};
     return result;
   }
