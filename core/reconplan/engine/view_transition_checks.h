@@ -1,11 +1,14 @@
 #pragma once
-// The argument checks every backend makes before deactivate_views / activate_views change any
-// state, written once so that all backends reject the same calls with the same messages.
+// The argument checks every backend makes before deactivate_views / activate_views /
+// evaluate_candidates do any work, written once so that all backends reject the same calls with
+// the same messages.
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
 
+#include "reconplan/engine/backend.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -31,6 +34,21 @@ inline void check_pose_count(const char* backend, std::size_t num_ids, std::size
   if (num_ids != num_poses) {
     throw Error(std::string(backend) + " backend: activate_views: " + std::to_string(num_ids) + " ids but " +
                 std::to_string(num_poses) + " poses");
+  }
+}
+
+/// Throws Error if evaluate_candidates got a different number of results than queries, or a
+/// query with a non-finite position or orientation.
+inline void check_candidate_queries(const char* backend, std::span<const CandidateQuery> queries,
+                                    std::size_t num_results) {
+  const std::string prefix = std::string(backend) + " backend: evaluate_candidates: ";
+  if (queries.size() != num_results) {
+    throw Error(prefix + std::to_string(queries.size()) + " queries but " + std::to_string(num_results) + " results");
+  }
+  for (const auto& q : queries) {
+    if (!q.position.allFinite() || !std::isfinite(q.yaw_deg) || !std::isfinite(q.pitch_deg)) {
+      throw Error(prefix + "a candidate has a non-finite position or orientation");
+    }
   }
 }
 

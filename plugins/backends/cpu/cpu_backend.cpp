@@ -475,15 +475,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q) const {
 
 void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   require_setup("evaluate_candidates");
-  if (queries.size() != results.size()) {
-    throw Error("cpu backend: evaluate_candidates: " + std::to_string(queries.size()) + " queries but " +
-                std::to_string(results.size()) + " results");
-  }
-  for (const auto& q : queries) {
-    if (!q.position.allFinite() || !std::isfinite(q.yaw_deg) || !std::isfinite(q.pitch_deg)) {
-      throw Error("cpu backend: evaluate_candidates: a candidate has a non-finite position or orientation");
-    }
-  }
+  check_candidate_queries("cpu", queries, results.size());
   const auto t0 = now_ns();
   arena_->execute([&] {
     tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t k) { results[k] = evaluate_one(queries[k]); });

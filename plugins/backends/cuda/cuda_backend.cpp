@@ -438,15 +438,7 @@ void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<c
 
 void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   require_setup("evaluate_candidates");
-  if (queries.size() != results.size()) {
-    throw Error("cuda backend: evaluate_candidates: " + std::to_string(queries.size()) + " queries but " +
-                std::to_string(results.size()) + " results");
-  }
-  for (const auto& q : queries) {
-    if (!q.position.allFinite() || !std::isfinite(q.yaw_deg) || !std::isfinite(q.pitch_deg)) {
-      throw Error("cuda backend: evaluate_candidates: a candidate has a non-finite position or orientation");
-    }
-  }
+  check_candidate_queries("cuda", queries, results.size());
   if (queries.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   DeviceState& d = *device_;
