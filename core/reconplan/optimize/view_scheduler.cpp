@@ -20,6 +20,19 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// Adds the wall time of its scope to `sink` (seconds).
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& sink_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 std::string format_status(const EngineFigures& f, double views_per_s, std::size_t set_size, std::size_t views) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "O=%.1f |U|=%zu h>=h_max=%.1f%% views=%zu set=%zu %.2f views/s", f.objective,
@@ -124,15 +137,17 @@ std::vector<std::uint32_t> ViewScheduler::select_independent_set(std::uint64_t r
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
   const double independence = 2.0 * problem_.max_view_distance_m;
+  const double spacing = relaxed_spacing();
   std::vector<std::uint32_t> set;
   std::vector<Vec3d> positions;
   std::vector<double> reaches;
   for (const auto& [key, id] : keyed) {
     const Vec3d p = problem_.backend->view(id).position;
-    const double r = views_[id].search->reach_m(p);
+    const double r = spacing < 0.0 ? views_[id].search->reach_m(p) : 0.0;
     bool independent = true;
     for (std::size_t k = 0; k < set.size() && independent; ++k) {
-      independent = (p - positions[k]).norm() > independence + r + reaches[k];
+      const double d = (p - positions[k]).norm();
+      independent = spacing < 0.0 ? d > independence + r + reaches[k] : d >= spacing;
     }
     if (!independent) continue;
     set.push_back(id);
@@ -142,6 +157,13 @@ std::vector<std::uint32_t> ViewScheduler::select_independent_set(std::uint64_t r
   }
   std::sort(set.begin(), set.end());
   return set;
+}
+
+double ViewScheduler::relaxed_spacing() const {
+  const bool relaxed = options_.independence == Independence::Relaxed ||
+                       (options_.independence == Independence::Auto && problem_.backend->prefers_wide_batches());
+  if (!relaxed) return -1.0;
+  return options_.relaxed_spacing_m > 0.0 ? options_.relaxed_spacing_m : problem_.max_view_distance_m;
 }
 
 double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round) {
@@ -168,7 +190,11 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     slots[k].id = set[k];
     slots[k].current = backend.view(set[k]);
   }
-  backend.deactivate_views(set);
+  {
+    ScopedTimer timer(times_.deactivate);
+    backend.deactivate_views(set);
+  }
+  ScopedTimer search_timer(times_.search);  // everything below but the backend calls (subtracted)
   for (Slot& s : slots) {
     auto rng = derive_stream(problem_.seed, StreamPurpose::ViewRound, s.id, round);
     views_[s.id].search->begin_round(s.current.position, rng);
@@ -215,7 +241,12 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     if (!first_phase && !any_asked) break;
     results.assign(queries.size(), CandidateResult{});
     if (!queries.empty()) {
-      backend.evaluate_candidates(queries, results);  // ONE batched call per phase
+      const double before = times_.evaluate;
+      {
+        ScopedTimer timer(times_.evaluate);
+        backend.evaluate_candidates(queries, results);  // ONE batched call per phase
+      }
+      times_.search -= times_.evaluate - before;
       evaluations_ += queries.size();
     }
     if (first_phase) {
@@ -261,7 +292,14 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
       record.predicted_change += s.best_delta - s.current_delta;
     }
   }
-  backend.activate_views(set, poses);
+  {
+    const double before = times_.activate;
+    {
+      ScopedTimer timer(times_.activate);
+      backend.activate_views(set, poses);
+    }
+    times_.search -= times_.activate - before;
+  }
   const double objective_after = backend.objective();
   if (record_rounds_) {
     record.objective_after = objective_after;
@@ -394,7 +432,9 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
   EngineFigures figures = backend.figures();
   result.details["initial"] = to_json(figures);
   result.details["strategy"] = strategy_->name();
+  times_ = Times{};
   auto record = [&](std::uint64_t iteration) {
+    ScopedTimer timer(times_.record);
     figures = backend.figures();
     result.history.push_back(IterationRecord{iteration, elapsed(), figures.objective, figures.num_unseen,
                                              figures.fraction_h_ge_hmax});
@@ -418,7 +458,11 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
     if (Termination::cancel_requested()) { reason = "cancelled"; break; }
     if (termination.should_stop() || own_deadline.should_stop()) { reason = "time_limit"; break; }
     if (options_.max_iterations > 0 && iteration >= options_.max_iterations) { reason = "max_iterations"; break; }
-    const std::vector<std::uint32_t> set = select_independent_set(round);
+    std::vector<std::uint32_t> set;
+    {
+      ScopedTimer timer(times_.select);
+      set = select_independent_set(round);
+    }
     if (set.empty()) { reason = "no_views"; break; }
     const double gain = optimize_set(set, round);
     ++round;
@@ -472,6 +516,11 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
   result.details["mean_set_size"] = round > 0 ? static_cast<double>(set_size_sum) / round : 0.0;
   result.details["wall_time_s"] = elapsed();
   result.details["views_per_second"] = elapsed() > 0 ? iteration / elapsed() : 0.0;
+  result.details["independence"] = relaxed_spacing() < 0.0 ? "exact" : "relaxed";
+  if (relaxed_spacing() >= 0.0) result.details["relaxed_spacing_m"] = relaxed_spacing();
+  result.details["time_s"] = {{"select_sets", times_.select},       {"strategy_and_airspace", times_.search},
+                              {"evaluate_candidates", times_.evaluate}, {"deactivate_views", times_.deactivate},
+                              {"activate_views", times_.activate},      {"figures", times_.record}};
   if (options_.adapt_view_count) {
     result.details["adaptations"] = adaptations;
     result.details["initial_view_count"] = initial_count;

@@ -5,14 +5,21 @@
 // One round:
 //   1. select a set of mutually independent views: views are visited in a random order where
 //      views optimized less often come first with higher probability (weighted sampling without
-//      replacement), and a view joins the set if it is farther than 2·d_max plus both views'
-//      search reaches from every view already in it (their candidates then see disjoint samples,
-//      so optimizing them together equals optimizing them one after the other);
+//      replacement), and a view joins the set if it is far enough from every view already in it:
+//      `exact` independence: farther than 2·d_max plus both views' search reaches (their
+//      candidates then see disjoint samples, so optimizing them together equals optimizing them
+//      one after the other); `relaxed` independence: farther than `relaxed_spacing_m` (default
+//      d_max, as the original research code does), so that many more views share a round and a
+//      GPU gets wide batches; views in one set may then see some samples in common, each move is
+//      judged with the other views of the set absent, and the next round re-evaluates every
+//      vertex against the state the round left (docs/algorithms.md). `auto`: relaxed where the
+//      backend prefers wide batches (cuda), exact elsewhere;
 //   2. deactivate the set; evaluate each view's current pose (exact orientation) and, phase by
 //      phase, all candidates that the views' searches ask for, in ONE evaluate_candidates call per
 //      phase, with the orientation searched at every candidate;
 //   3. each view takes the best safe candidate if it beats its current pose (raw ΔO and penalised
-//      cost), so every accepted move lowers O at the time it is accepted; activate the set.
+//      cost), so every accepted move lowers O at the time it is accepted (under exact
+//      independence); activate the set.
 // One iteration = one view optimized. Termination: the summed gain of the last `window`
 // iterations below `threshold`·O, max iterations, max wall time, or the external Termination.
 //
@@ -35,6 +42,8 @@
 
 namespace reconplan {
 
+enum class Independence { Auto, Exact, Relaxed };
+
 struct ViewSchedulerOptions {
   std::uint64_t max_iterations = 0;     ///< views optimized; 0 = no limit
   double max_time_s = 0.0;              ///< wall time of solve(); 0 = no limit
@@ -43,6 +52,8 @@ struct ViewSchedulerOptions {
   double boundary_margin_m = 2.5;       ///< clearance below which candidates are penalised
   double boundary_penalty = 0.5;        ///< share of a candidate's gain lost at clearance 0
   std::uint64_t max_views_per_set = 0;  ///< 0 = as many as are independent
+  Independence independence = Independence::Auto;
+  double relaxed_spacing_m = 0.0;       ///< least distance within a relaxed set; 0 = d_max
   double progress_interval_s = 5.0;     ///< progress line interval (non-terminal)
   // View count adaptation (§6.6).
   bool adapt_view_count = false;
@@ -89,6 +100,8 @@ class ViewScheduler {
     bool removed = false;
   };
   std::vector<std::uint32_t> select_independent_set(std::uint64_t round);
+  /// The least distance between two views of a set, or a negative value for exact independence.
+  double relaxed_spacing() const;
   /// Returns the decrease of O (≥ 0).
   double optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round);
   /// Returns the change of the view count (adds and removes).
@@ -105,6 +118,10 @@ class ViewScheduler {
   bool ready_ = false;
   std::vector<ViewState> views_;
   std::uint64_t evaluations_ = 0;
+  /// Wall time of the solve by activity (details["time_s"]): where a latency-bound run goes.
+  struct Times {
+    double select = 0, search = 0, evaluate = 0, deactivate = 0, activate = 0, record = 0;
+  } times_;
   bool record_rounds_ = false;
   std::vector<RoundRecord> rounds_;
 };

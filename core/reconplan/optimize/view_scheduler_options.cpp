@@ -14,6 +14,7 @@ void ViewSchedulerOptions::check() const {
   if (!std::isfinite(max_time_s) || max_time_s < 0) fail("max_time_s", "must be >= 0 (0 = no limit)");
   if (convergence_window == 0) fail("convergence_window", "must be >= 1");
   if (!std::isfinite(convergence_threshold) || convergence_threshold < 0) fail("convergence_threshold", "must be >= 0");
+  if (!std::isfinite(relaxed_spacing_m) || relaxed_spacing_m < 0) fail("relaxed_spacing_m", "must be >= 0 (0 = d_max)");
   if (!std::isfinite(boundary_margin_m) || boundary_margin_m < 0) fail("boundary_margin_m", "must be >= 0");
   if (!(boundary_penalty >= 0 && boundary_penalty <= 1)) fail("boundary_penalty", "must lie in [0, 1]");
   if (!(target_fraction > 0 && target_fraction <= 1)) fail("target_fraction", "must lie in (0, 1]");
@@ -32,6 +33,11 @@ void add_view_scheduler_parameters(ParameterSchema& s) {
       .describe("candidates closer than this to the airspace boundary are penalised");
   s.real("boundary_penalty", 0.5).range(0, 1).describe("share of a candidate's gain lost at the boundary");
   s.integer("max_views_per_set", 0).min(0).describe("cap on views optimized together; 0 = all independent ones");
+  s.text("independence", "auto").one_of({"auto", "exact", "relaxed"})
+      .describe("views optimized together: exact (disjoint candidate samples), relaxed (at least "
+                "relaxed_spacing_m apart: wide GPU batches), auto (relaxed on backends that prefer wide batches)");
+  s.real("relaxed_spacing_m", 0.0).min(0).with_unit("m")
+      .describe("least distance between views of a relaxed set; 0 = the heuristic's d_max");
   s.boolean("adapt_view_count", false)
       .describe("remove negligible views and add views where samples stay below h_max (§6.6)");
   s.real("target_fraction", 0.95).range(0, 1)
@@ -54,6 +60,11 @@ ViewSchedulerOptions view_scheduler_options(const ParameterSet& p) {
   o.boundary_margin_m = p.get_real("boundary_margin_m");
   o.boundary_penalty = p.get_real("boundary_penalty");
   o.max_views_per_set = static_cast<std::uint64_t>(p.get_int("max_views_per_set"));
+  const std::string independence = p.get_string("independence");
+  o.independence = independence == "exact"     ? Independence::Exact
+                   : independence == "relaxed" ? Independence::Relaxed
+                                               : Independence::Auto;
+  o.relaxed_spacing_m = p.get_real("relaxed_spacing_m");
   o.adapt_view_count = p.get_bool("adapt_view_count");
   o.target_fraction = p.get_real("target_fraction");
   o.max_views = static_cast<std::uint64_t>(p.get_int("max_views"));

@@ -305,16 +305,24 @@ std::vector<double> CpuBackend::costs(std::span<const std::uint32_t> samples) co
   return out;
 }
 
-void CpuBackend::refresh_samples(std::span<const std::uint32_t> samples, const std::vector<double>& old_cost) {
-  if (samples.empty()) return;  // (an empty list would mean "all samples" to the heuristic)
-  std::vector<float> h_new(samples.size());
-  scene_.heuristic->sample_values(store_.view(), samples, h_new);
+std::vector<float> CpuBackend::h_changes(std::span<const std::uint32_t> samples,
+                                         std::span<const ObservationRay> rays) const {
+  std::vector<RayGainQuery> queries(samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) queries[k] = RayGainQuery{samples[k], rays[k]};
+  std::vector<float> delta(samples.size());
+  if (!queries.empty()) scene_.heuristic->ray_gains(store_.view(), queries, delta);
+  return delta;
+}
+
+void CpuBackend::apply_h_changes(std::span<const std::uint32_t> samples, std::span<const float> delta_h, float sign,
+                                 const std::vector<double>& old_cost) {
   const float h_max = objective_params_.h_max;
   double delta = 0.0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::uint32_t s = samples[k];
     const bool was_open = h_[s] < h_max;
-    h_[s] = h_new[k];
+    // A list of fewer than two rays has no pairs: exactly 0, whatever rounding accumulated.
+    h_[s] = store_.count(s) < 2 ? 0.0f : std::max(0.0f, h_[s] + sign * delta_h[k]);
     const bool open = h_[s] < h_max;
     if (was_open != open) open ? ++open_in_cell_[cell_of_[s]] : --open_in_cell_[cell_of_[s]];
     delta += sample_cost(h_[s], store_.count(s), objective_params_) - old_cost[k];
@@ -382,9 +390,10 @@ void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
     std::vector<std::uint32_t> samples = gather_visible(frustum_filter(pose));
     const std::vector<ObservationRay> rays = observation_rays(pose.position, samples, id);
     const std::vector<double> old_cost = costs(samples);
+    const std::vector<float> delta_h = h_changes(samples, rays);  // pairs with the rays already there
     for (std::uint32_t s : samples) num_unseen_ -= store_.count(s) == 0;
     store_.add(samples, rays);
-    refresh_samples(samples, old_cost);
+    apply_h_changes(samples, delta_h, 1.0f, old_cost);
     view.samples = std::move(samples);
   });
   view.pose = pose;
@@ -398,9 +407,10 @@ void CpuBackend::deactivate_one(std::uint32_t id) {
   ViewRecord& view = views_[id];
   arena_->execute([&] {
     const std::vector<double> old_cost = costs(view.samples);
+    const std::vector<float> delta_h = h_changes(view.samples, store_.rays_of(view.samples, id));
     store_.remove(view.samples, id);
     for (std::uint32_t s : view.samples) num_unseen_ += store_.count(s) == 0;
-    refresh_samples(view.samples, old_cost);
+    apply_h_changes(view.samples, delta_h, -1.0f, old_cost);
   });
   std::vector<std::uint32_t>().swap(view.samples);
   view.active = false;

@@ -80,9 +80,14 @@ class CpuBackend final : public Backend {
   CandidateResult evaluate_one(const CandidateQuery& query) const;
   void activate_one(std::uint32_t id, const ViewPose& pose);
   void deactivate_one(std::uint32_t id);
-  /// Recomputes h of the samples from their lists and updates O, |U| and the open-cell counts;
-  /// old_cost[k] is the cost of samples[k] before the change.
-  void refresh_samples(std::span<const std::uint32_t> samples, const std::vector<double>& old_cost);
+  /// Δh of each sample if `rays[k]` joined (or, already in the list, left) the list of
+  /// samples[k]: the pair terms with every other ray of the list (one heuristic ray_gains call).
+  std::vector<float> h_changes(std::span<const std::uint32_t> samples, std::span<const ObservationRay> rays) const;
+  /// After one view's rays joined (sign +1) or left (−1) the lists of `samples`: h += sign·Δh
+  /// (a view changes h by exactly its pair terms, so nothing is recomputed), then the objective,
+  /// the open-sample counts and the unseen count follow.
+  void apply_h_changes(std::span<const std::uint32_t> samples, std::span<const float> delta_h, float sign,
+                       const std::vector<double>& old_cost);
   std::vector<double> costs(std::span<const std::uint32_t> samples) const;
   void require_setup(const char* what) const;
   void check_id(std::uint32_t id, const char* what) const;

@@ -106,6 +106,25 @@ void ObservationStore::remove(std::span<const std::uint32_t> samples, std::uint3
   num_rays_ -= samples.size();
 }
 
+std::vector<ObservationRay> ObservationStore::rays_of(std::span<const std::uint32_t> samples,
+                                                     std::uint32_t view) const {
+  std::vector<ObservationRay> out(samples.size());
+  std::atomic<bool> missing{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 2048), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const std::span<const ObservationRay> rays = list(samples[k]);
+      const auto it = std::find_if(rays.begin(), rays.end(), [&](const ObservationRay& ray) { return ray.view == view; });
+      if (it == rays.end()) {
+        missing.store(true, std::memory_order_relaxed);
+      } else {
+        out[k] = *it;
+      }
+    }
+  });
+  if (missing) throw Error("cpu backend: view " + std::to_string(view) + " misses from an observation list (a bug)");
+  return out;
+}
+
 void ObservationStore::compact(std::size_t growth) {
   // Squeeze out the holes and give every list its one spare slot again.
   std::vector<std::uint32_t> new_offset(count_.size()), new_capacity(count_.size());

@@ -24,6 +24,9 @@ class ObservationStore {
   /// (the lists and the view's sample set disagree: a backend bug).
   void remove(std::span<const std::uint32_t> samples, std::uint32_t view);
 
+  /// The ray of `view` in each listed sample's list (Error if one is missing, as remove()).
+  std::vector<ObservationRay> rays_of(std::span<const std::uint32_t> samples, std::uint32_t view) const;
+
   ObservationListsView view() const {
     return {rays_.data(), offset_.data(), count_.data(), static_cast<std::uint32_t>(count_.size())};
   }

@@ -32,6 +32,7 @@
 #include "orientation_tables.h"
 #include "reconplan/engine/frustum.h"
 #include "reconplan/engine/orientation_search.h"
+#include "sync_profile.h"
 #include "visibility_pass.h"
 #endif
 
@@ -149,8 +150,11 @@ struct DeviceState {
   DeviceBuffer<ObservationRay> rays;
   DeviceBuffer<std::uint32_t> offset, count, capacity;
   DeviceBuffer<float> h;
-  DeviceBuffer<std::uint8_t> touched;
+  DeviceBuffer<std::uint32_t> touched;  ///< per sample: rays added or removed since the last refresh
   std::size_t num_rays = 0;
+  /// The next refresh recomputes h of every touched sample (set_views empties all lists without
+  /// the incremental bookkeeping).
+  bool recompute_touched = false;
 
   // scratch
   DeviceBuffer<std::uint32_t> slots, dirty, counters, group_begin, group_count, cursor;
@@ -171,6 +175,7 @@ struct DeviceState {
   std::uint64_t candidates_evaluated = 0, candidate_ns = 0, activations = 0, deactivations = 0, update_ns = 0,
                 set_views_ns = 0, list_relocations = 0, candidate_rays = 0;
   double setup_s = 0.0;
+  SyncProfile profile;
 
   ~DeviceState() {
     if (stream) cudaStreamDestroy(stream);
@@ -179,7 +184,7 @@ struct DeviceState {
     return {rays.data(), offset.data(), count.data(), capacity.data(), scene->num_samples()};
   }
   ObservationListsView lists_view() { return lists().view(); }
-  void sync(const char* what) { check_cuda(cudaStreamSynchronize(stream), what); }
+  void sync(const char* what) { profile.sync(stream, what); }
   std::uint32_t read_counter(int i, const char* what) {
     std::uint32_t v = 0;
     check_cuda(cudaMemcpyAsync(&v, counters.data() + i, sizeof v, cudaMemcpyDeviceToHost, stream), what);
@@ -294,7 +299,7 @@ void CudaBackend::setup(const EngineScene& scene) {
   d->tables = std::make_unique<DeviceOrientationTables>(*d->search);
 
   d->scene = std::make_unique<DeviceScene>(*scene.proxy, samples);
-  d->pass = std::make_unique<VisibilityPass>(*d->scene, static_cast<std::uint32_t>(max_queries_));
+  d->pass = std::make_unique<VisibilityPass>(*d->scene, static_cast<std::uint32_t>(max_queries_), d->profile);
   const std::uint32_t n = d->scene->num_samples();
   d->count.allocate(n, "observation counts");
   d->count.fill_zero(d->stream, "observation counts");
@@ -304,8 +309,8 @@ void CudaBackend::setup(const EngineScene& scene) {
   d->capacity.fill_zero(d->stream, "observation lists");
   d->h.allocate(n, "h(s)");
   d->h.fill_zero(d->stream, "h(s)");
-  d->touched.allocate(n, "per-sample marks");
-  d->touched.fill_zero(d->stream, "per-sample marks");
+  d->touched.allocate(n, "per-sample change counts");
+  d->touched.fill_zero(d->stream, "per-sample change counts");
   d->counters.allocate(4, "counters");
   d->sum.allocate(1, "sums");
   d->sync("initialising the device state");
@@ -330,7 +335,11 @@ void CudaBackend::refresh() {
   DeviceState& d = *device_;
   d.clear_counters();
   d.dirty.reserve_discard(d.scene->num_samples(), "dirty samples");
-  launch_collect_touched(d.lists(), d.touched.data(), d.dirty.data(), d.counters.data(), d.stream);
+  // Samples that changed by one ray already have their new h (apply_ray_changes); the others
+  // are recomputed from their lists.
+  launch_collect_touched(d.lists(), d.touched.data(), d.recompute_touched ? 1u : 2u, d.dirty.data(),
+                         d.counters.data(), d.stream);
+  d.recompute_touched = false;
   const std::uint32_t dirty = d.read_counter(0, "collecting changed samples");
   if (dirty > 0) {
     d.values.reserve_discard(dirty, "h of changed samples");
@@ -357,12 +366,18 @@ void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
   d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(cands.size()), d.rules_now(), d.stream,
               [&](const VisibleGroup& g) {
                 if (g.num_queries == 0) return;
+                // Each new ray's pair terms with the rays already there: h grows by exactly that.
+                d.gains.reserve_discard(g.num_queries, "ray gains");
+                scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(),
+                                                   d.stream);
                 d.slots.reserve_discard(g.num_queries, "list slots");
                 d.clear_counters();
                 launch_reserve_slots(g.queries, g.num_queries, d.lists(), d.slots.data(), d.counters.data(),
                                      d.stream);
                 if (d.read_counter(0, "reserving list slots")) d.relocate(2);
                 launch_write_rays(g.queries, g.num_queries, d.lists(), d.slots.data(), d.touched.data(), d.stream);
+                launch_apply_ray_changes(g.queries, d.gains.data(), g.num_queries, 1.0f, d.touched.data(),
+                                         d.count.data(), d.h.data(), d.stream);
                 d.num_rays += g.num_queries;
               });
   for (std::uint32_t id : ids) views_[id].active = true;
@@ -373,12 +388,14 @@ void CudaBackend::set_views(std::span<const ViewPose> poses) {
   require_setup("set_views");
   const auto t0 = std::chrono::steady_clock::now();
   DeviceState& d = *device_;
+  d.profile.call_started("set_views");
   // Empty every list (marking them touched, so that their h is recomputed as well).
   if (!views_.empty()) {
     const std::vector<std::uint8_t> all(views_.size(), 1);
     d.removed.upload_async(all, d.stream, "views to remove");
     launch_remove_views(d.lists(), d.removed.data(), static_cast<std::uint32_t>(all.size()), d.touched.data(),
                         d.stream);
+    d.recompute_touched = true;
   }
   d.num_rays = 0;
   views_.assign(poses.size(), ViewRecord{});
@@ -400,6 +417,7 @@ std::uint32_t CudaBackend::add_view(const ViewPose& pose) {
   if (views_.size() >= kCandidateViewId - 1) throw Error("cuda backend: too many views");
   const auto id = static_cast<std::uint32_t>(views_.size());
   views_.push_back({pose, false});
+  device_->profile.call_started("add_view");
   add_rays({&id, 1});
   ++device_->activations;
   return id;
@@ -411,12 +429,31 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
                         [&](std::uint32_t id) { return views_[id].active; });
   if (ids.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
+  device_->profile.call_started("deactivate_views");
   DeviceState& d = *device_;
   std::vector<std::uint8_t> removed(views_.size(), 0);
   for (std::uint32_t id : ids) removed[id] = 1;
   d.removed.upload_async(removed, d.stream, "views to deactivate");
-  launch_remove_views(d.lists(), d.removed.data(), static_cast<std::uint32_t>(removed.size()), d.touched.data(),
-                      d.stream);
+  const auto num_views = static_cast<std::uint32_t>(removed.size());
+  // The removed rays and their pair terms with the rest of their lists (lists still intact).
+  d.view_rays.reserve_discard(std::max<std::size_t>(d.view_rays.capacity(), d.scene->num_samples()), "the views' rays");
+  d.clear_counters();
+  launch_find_rays_of_views(d.lists(), d.removed.data(), num_views, d.view_rays.data(),
+                            static_cast<std::uint32_t>(d.view_rays.capacity()), d.counters.data(), d.stream);
+  const std::uint32_t found = d.read_counter(0, "finding the views' rays");
+  if (found > d.view_rays.capacity()) {  // more rays than samples: grow and find them again
+    d.view_rays.reserve_discard(found, "the views' rays");
+    d.clear_counters();
+    launch_find_rays_of_views(d.lists(), d.removed.data(), num_views, d.view_rays.data(), found, d.counters.data(),
+                              d.stream);
+  }
+  d.gains.reserve_discard(std::max<std::uint32_t>(found, 1), "ray gains");
+  if (found > 0) {
+    scene_.heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), found, d.gains.data(), d.stream);
+  }
+  launch_remove_views(d.lists(), d.removed.data(), num_views, d.touched.data(), d.stream);
+  launch_apply_ray_changes(d.view_rays.data(), d.gains.data(), found, -1.0f, d.touched.data(), d.count.data(),
+                           d.h.data(), d.stream);
   for (std::uint32_t id : ids) views_[id].active = false;
   refresh();
   d.deactivations += ids.size();
@@ -429,6 +466,7 @@ void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<c
   check_view_transition("cuda", "activate_views", ids, views_.size(), false,
                         [&](std::uint32_t id) { return views_[id].active; });
   const auto t0 = std::chrono::steady_clock::now();
+  device_->profile.call_started("activate_views");
   for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
   add_rays(ids);
   device_->activations += ids.size();
@@ -441,6 +479,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
   check_candidate_queries("cuda", queries, results.size());
   if (queries.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
+  device_->profile.call_started("evaluate_candidates");
   DeviceState& d = *device_;
   const std::size_t k = queries.size();
   std::vector<DeviceCandidate> cands(k);
@@ -532,6 +571,7 @@ double CudaBackend::removal_delta(std::uint32_t id) {
   check_id(id, "removal_delta");
   if (!views_[id].active) throw Error("cuda backend: removal_delta: view " + std::to_string(id) + " is not active");
   DeviceState& d = *device_;
+  d.profile.call_started("removal_delta");
   d.view_rays.reserve_discard(d.scene->num_samples(), "the view's rays");
   d.clear_counters();
   launch_find_view_rays(d.lists(), id, d.view_rays.data(), d.counters.data(), d.stream);
@@ -657,6 +697,7 @@ nlohmann::json CudaBackend::statistics() const {
   j["list_relocations"] = d.list_relocations;
   j["device_bytes_now"] = DeviceMemoryTally::current().load();
   j["device_bytes_peak"] = DeviceMemoryTally::peak().load();
+  j["synchronizations"] = d.profile.to_json();
   return j;
 }
 

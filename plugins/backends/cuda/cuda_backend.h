@@ -61,7 +61,8 @@ class CudaBackend final : public Backend {
   void check_id(std::uint32_t id, const char* what) const;
   /// Traces the views' frusta and adds their rays to the lists (views become active).
   void add_rays(std::span<const std::uint32_t> ids);
-  /// After lists changed: sorts touched lists, recomputes their h, the objective and |U|.
+  /// After lists changed: sorts touched lists, recomputes h where more than one ray changed (one
+  /// changed ray updates h incrementally by its pair terms), then the objective and |U|.
   void refresh();
 
   int device_index_;

@@ -47,16 +47,16 @@ __global__ void relocate_lists_kernel(DeviceLists old_lists, ObservationRay* __r
 }
 
 __global__ void write_rays_kernel(const RayGainQuery* __restrict__ q, std::uint32_t n, DeviceLists lists,
-                                  const std::uint32_t* __restrict__ slot, std::uint8_t* __restrict__ touched) {
+                                  const std::uint32_t* __restrict__ slot, std::uint32_t* __restrict__ touched) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const std::uint32_t s = q[i].sample;
   lists.rays[lists.offset[s] + slot[i]] = q[i].ray;
-  touched[s] = 1;
+  atomicAdd(touched + s, 1u);
 }
 
 __global__ void remove_views_kernel(DeviceLists lists, const std::uint8_t* __restrict__ removed,
-                                    std::uint32_t num_views, std::uint8_t* __restrict__ touched) {
+                                    std::uint32_t num_views, std::uint32_t* __restrict__ touched) {
   const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   if (s >= lists.num_samples) return;
   ObservationRay* r = lists.rays + lists.offset[s];
@@ -69,15 +69,17 @@ __global__ void remove_views_kernel(DeviceLists lists, const std::uint8_t* __res
   }
   if (kept != n) {
     lists.count[s] = kept;
-    touched[s] = 1;
+    touched[s] += n - kept;
   }
 }
 
-__global__ void collect_touched_kernel(DeviceLists lists, std::uint8_t* __restrict__ touched,
-                                       std::uint32_t* __restrict__ dirty, std::uint32_t* dirty_count) {
+__global__ void collect_touched_kernel(DeviceLists lists, std::uint32_t* __restrict__ touched,
+                                       std::uint32_t min_changes, std::uint32_t* __restrict__ dirty,
+                                       std::uint32_t* dirty_count) {
   const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
-  const bool mine = s < lists.num_samples && touched[s];
-  if (mine) {
+  const std::uint32_t changes = s < lists.num_samples ? touched[s] : 0u;
+  const bool mine = changes >= min_changes;
+  if (changes) {
     touched[s] = 0;
     ObservationRay* r = lists.rays + lists.offset[s];
     const std::uint32_t n = lists.count[s];
@@ -98,6 +100,32 @@ __global__ void collect_touched_kernel(DeviceLists lists, std::uint8_t* __restri
   if (lane == leader) base = atomicAdd(dirty_count, static_cast<std::uint32_t>(__popc(mask)));
   base = __shfl_sync(kFullMask, base, leader);
   if (mine) dirty[base + __popc(mask & ((1u << lane) - 1u))] = s;
+}
+
+__global__ void apply_ray_changes_kernel(const RayGainQuery* __restrict__ q, const float* __restrict__ delta_h,
+                                         std::uint32_t n, float sign, const std::uint32_t* __restrict__ touched,
+                                         const std::uint32_t* __restrict__ count, float* __restrict__ h) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const std::uint32_t s = q[i].sample;
+  if (touched[s] != 1) return;  // several rays changed: recomputed from the list instead
+  // A list of fewer than two rays has no pairs: exactly 0, whatever rounding accumulated.
+  h[s] = count[s] < 2 ? 0.0f : fmaxf(0.0f, h[s] + sign * delta_h[i]);
+}
+
+__global__ void find_rays_of_views_kernel(DeviceLists lists, const std::uint8_t* __restrict__ removed,
+                                          std::uint32_t num_views, RayGainQuery* __restrict__ out,
+                                          std::uint32_t capacity, std::uint32_t* counter) {
+  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
+  if (s >= lists.num_samples) return;
+  const ObservationRay* r = lists.rays + lists.offset[s];
+  for (std::uint32_t k = 0, n = lists.count[s]; k < n; ++k) {
+    const ObservationRay ray = r[k];
+    if (ray.view < num_views && removed[ray.view]) {
+      const std::uint32_t slot = atomicAdd(counter, 1u);
+      if (slot < capacity) out[slot] = RayGainQuery{s, ray};
+    }
+  }
 }
 
 __global__ void scatter_values_kernel(const std::uint32_t* __restrict__ dirty, std::uint32_t n,
@@ -214,24 +242,40 @@ void launch_relocate_lists(DeviceLists old_lists, ObservationRay* new_rays, cons
 }
 
 void launch_write_rays(const RayGainQuery* queries, std::uint32_t n, DeviceLists lists, const std::uint32_t* slot,
-                       std::uint8_t* touched, cudaStream_t stream) {
+                       std::uint32_t* touched, cudaStream_t stream) {
   if (!n) return;
   write_rays_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, n, lists, slot, touched);
   check_launch("write_rays_kernel");
 }
 
 void launch_remove_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
-                         std::uint8_t* touched, cudaStream_t stream) {
+                         std::uint32_t* touched, cudaStream_t stream) {
   if (!lists.num_samples) return;
   remove_views_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, removed, num_views, touched);
   check_launch("remove_views_kernel");
 }
 
-void launch_collect_touched(DeviceLists lists, std::uint8_t* touched, std::uint32_t* dirty,
+void launch_collect_touched(DeviceLists lists, std::uint32_t* touched, std::uint32_t min_changes, std::uint32_t* dirty,
                             std::uint32_t* dirty_count, cudaStream_t stream) {
   if (!lists.num_samples) return;
-  collect_touched_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, touched, dirty, dirty_count);
+  collect_touched_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, touched, min_changes, dirty,
+                                                                                dirty_count);
   check_launch("collect_touched_kernel");
+}
+
+void launch_apply_ray_changes(const RayGainQuery* queries, const float* delta_h, std::uint32_t n, float sign,
+                              const std::uint32_t* touched, const std::uint32_t* count, float* h, cudaStream_t stream) {
+  if (!n) return;
+  apply_ray_changes_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, delta_h, n, sign, touched, count, h);
+  check_launch("apply_ray_changes_kernel");
+}
+
+void launch_find_rays_of_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
+                               RayGainQuery* out, std::uint32_t capacity, std::uint32_t* counter, cudaStream_t stream) {
+  if (!lists.num_samples) return;
+  find_rays_of_views_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, removed, num_views, out,
+                                                                                   capacity, counter);
+  check_launch("find_rays_of_views_kernel");
 }
 
 void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const float* values, float* h,

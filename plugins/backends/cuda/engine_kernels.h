@@ -30,19 +30,30 @@ void launch_reserve_slots(const RayGainQuery* queries, std::uint32_t n, DeviceLi
 /// Copies every list's first min(count, old capacity) rays to new_rays at new_offset.
 void launch_relocate_lists(DeviceLists old_lists, ObservationRay* new_rays, const std::uint32_t* new_offset,
                            cudaStream_t stream);
-/// rays[offset[s] + slot[q]] = queries[q].ray; marks s touched.
+/// rays[offset[s] + slot[q]] = queries[q].ray; touched[s] += 1.
 void launch_write_rays(const RayGainQuery* queries, std::uint32_t n, DeviceLists lists, const std::uint32_t* slot,
-                       std::uint8_t* touched, cudaStream_t stream);
+                       std::uint32_t* touched, cudaStream_t stream);
 
 // --- removing views --------------------------------------------------------------------------------
-/// Removes the rays of views with removed[view] != 0 from every list (order kept); marks touched.
+/// Removes the rays of views with removed[view] != 0 from every list (order kept); touched[s] +=
+/// the number of rays removed from s.
 void launch_remove_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
-                         std::uint8_t* touched, cudaStream_t stream);
+                         std::uint32_t* touched, cudaStream_t stream);
+/// Appends (sample, ray) for every ray of a view with removed[view] != 0; *counter counts them
+/// all, but only the first `capacity` are written (the caller grows `out` and repeats if needed).
+void launch_find_rays_of_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
+                               RayGainQuery* out, std::uint32_t capacity, std::uint32_t* counter, cudaStream_t stream);
 
 // --- after a change --------------------------------------------------------------------------------
+/// Incremental h: for each queries[k] whose sample changed by exactly one ray (touched == 1),
+/// h += sign·delta_h[k] (the ray's pair terms, ray_gains computed with the other rays), or 0 if
+/// fewer than two rays remain. Samples that changed by more rays are left to a recomputation.
+void launch_apply_ray_changes(const RayGainQuery* queries, const float* delta_h, std::uint32_t n, float sign,
+                              const std::uint32_t* touched, const std::uint32_t* count, float* h, cudaStream_t stream);
 /// For each touched sample: sorts its list by view id (so h does not depend on thread timing),
-/// clears the mark and appends the sample to `dirty`.
-void launch_collect_touched(DeviceLists lists, std::uint8_t* touched, std::uint32_t* dirty,
+/// clears its change count, and appends it to `dirty` if it changed by at least `min_changes`
+/// rays (those whose h is recomputed from the list).
+void launch_collect_touched(DeviceLists lists, std::uint32_t* touched, std::uint32_t min_changes, std::uint32_t* dirty,
                             std::uint32_t* dirty_count, cudaStream_t stream);
 /// h[dirty[k]] = values[k].
 void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const float* values, float* h,

@@ -6,7 +6,8 @@
 
 namespace reconplan::cuda {
 
-VisibilityPass::VisibilityPass(const DeviceScene& scene, std::uint32_t max_queries) : scene_(scene) {
+VisibilityPass::VisibilityPass(const DeviceScene& scene, std::uint32_t max_queries, SyncProfile& profile)
+    : scene_(scene), profile_(profile) {
   const std::uint32_t capacity = std::max<std::uint32_t>(max_queries, 64 * 1024);
   queries_.allocate(capacity, "visible-sample queries");
   query_candidate_.allocate(capacity, "visible-sample queries");
@@ -28,7 +29,7 @@ void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_ca
   check_cuda(cudaMemcpyAsync(host_counts_.data(), per_candidate_.data(), num_candidates * sizeof(std::uint32_t),
                              cudaMemcpyDeviceToHost, stream),
              "reading work-item counts");
-  check_cuda(cudaStreamSynchronize(stream), "culling candidate clusters");
+  profile_.sync(stream, "culling candidate clusters");
 
   // 2. Groups of consecutive candidates whose samples surely fit the query buffer.
   std::uint32_t first = 0;
@@ -65,7 +66,7 @@ void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_ca
       check_cuda(cudaMemcpyAsync(&rays_traced_, rays_counter_.data(), sizeof rays_traced_, cudaMemcpyDeviceToHost,
                                  stream),
                  "reading the ray count");
-      check_cuda(cudaStreamSynchronize(stream), "tracing visibility rays");
+      profile_.sync(stream, "tracing visibility rays");
       fn(VisibleGroup{queries_.data(), query_candidate_.data(), visible, first, end - first});
     } else {
       fn(VisibleGroup{queries_.data(), query_candidate_.data(), 0, first, end - first});

@@ -12,6 +12,7 @@
 
 #include "device_buffer.h"
 #include "device_scene.h"
+#include "sync_profile.h"
 #include "visibility_kernels.h"
 
 namespace reconplan::cuda {
@@ -30,7 +31,7 @@ class VisibilityPass {
  public:
   /// `max_queries` bounds the query buffer (24 bytes each) and thereby the memory of one group;
   /// it grows only if a single candidate needs more.
-  VisibilityPass(const DeviceScene& scene, std::uint32_t max_queries);
+  VisibilityPass(const DeviceScene& scene, std::uint32_t max_queries, SyncProfile& profile);
 
   /// Calls fn(group) for every group in candidate order. fn enqueues its work on `stream`; the
   /// buffers are reused after it returns, which is safe because all work is on that stream.
@@ -41,6 +42,7 @@ class VisibilityPass {
 
  private:
   const DeviceScene& scene_;
+  SyncProfile& profile_;
   DeviceBuffer<WorkItem> items_;
   DeviceBuffer<RayGainQuery> queries_;
   DeviceBuffer<std::uint32_t> query_candidate_;

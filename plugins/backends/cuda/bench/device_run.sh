@@ -11,6 +11,9 @@
 #              time per stage and the backend's counters (device memory peak) in summary.json
 #   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
 #   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
+#   plan-matrix 25-s paper-goth1 plans on cuda: exact vs relaxed independence, speculation on/off
+#              (where the optimize stage's time goes: scheduler activities and device syncs)
+#   nsys       a 15-s relaxed plan under Nsight Systems, kernel and API summaries (if nsys exists)
 set -uo pipefail
 bundle=$1
 out=$2
@@ -29,6 +32,20 @@ run() {  # run NAME TIMEOUT_S CMD...: output to $out/NAME.log, status and wall t
 }
 { nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader; echo "cpus: $(nproc)"; } |
   tee -a "$out/run.log"
+summarize() {  # summarize NAME: the optimize stage of /tmp/NAME/summary.json
+  cp "/tmp/$1/summary.json" "$out/$1_summary.json" 2>/dev/null
+  cp "/tmp/$1/objective.csv" "$out/$1_objective.csv" 2>/dev/null
+  if command -v python3 >/dev/null; then
+    python3 "$bundle/summarize_plan.py" "/tmp/$1/summary.json" "$1" | tee -a "$out/summaries.txt"
+  fi
+}
+plan() {  # plan NAME MAX_TIME_S [--set ...]: the paper-goth1 plan on cuda
+  local name=$1 budget=$2
+  shift 2
+  run "$name" $((budget + 90)) reconplan plan -q -c "$configs/paper-goth1.yaml" --set backend.plugin=cuda \
+    --set optimizer.max_time_s="$budget" "$@" -o "/tmp/$name"
+  summarize "$name"
+}
 for step in "$@"; do
   case "$step" in
     tests)
@@ -43,18 +60,28 @@ for step in "$@"; do
     plan-cuda)
       nvidia-smi --query-gpu=timestamp,utilization.gpu,memory.used --format=csv,noheader -lms 500 >"$out/gpu_util.csv" &
       smi=$!
-      run plan_cuda 300 reconplan plan -c "$configs/paper-goth1.yaml" --set backend.plugin=cuda \
-        --set optimizer.max_time_s=240 -o /tmp/plan_cuda
-      kill "$smi" 2>/dev/null
-      cp /tmp/plan_cuda/summary.json "$out/plan_cuda_summary.json" 2>/dev/null ;;
+      plan plan_cuda 240
+      kill "$smi" 2>/dev/null ;;
     plan-nospec)
-      run plan_nospec 120 reconplan plan -c "$configs/paper-goth1.yaml" --set backend.plugin=cuda \
-        --set optimizer.max_time_s=30 --set optimizer.speculative_trials=off -o /tmp/plan_nospec
-      cp /tmp/plan_nospec/summary.json "$out/plan_nospec_summary.json" 2>/dev/null ;;
+      plan plan_nospec 30 --set optimizer.speculative_trials=off ;;
+    plan-matrix)
+      plan exact_spec 25 --set optimizer.independence=exact --set optimizer.speculative_trials=on
+      plan relaxed_spec 25 --set optimizer.independence=relaxed --set optimizer.speculative_trials=on
+      plan relaxed_nospec 25 --set optimizer.independence=relaxed --set optimizer.speculative_trials=off
+      plan relaxed25_nospec 25 --set optimizer.independence=relaxed --set optimizer.relaxed_spacing_m=25 \
+        --set optimizer.speculative_trials=off ;;
+    nsys)
+      nsys_bin=$(command -v nsys || ls /usr/local/cuda*/bin/nsys /opt/nvidia/nsight-systems*/bin/nsys 2>/dev/null | head -n 1)
+      if [ -z "$nsys_bin" ]; then echo "nsys: not found on this machine" | tee -a "$out/run.log"; continue; fi
+      run nsys 200 "$nsys_bin" profile -t cuda -o /tmp/rp_prof --force-overwrite true --stats=false \
+        reconplan plan -q -c "$configs/paper-goth1.yaml" --set backend.plugin=cuda --set optimizer.max_time_s=15 \
+        --set optimizer.independence=relaxed -o /tmp/nsys_plan
+      "$nsys_bin" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/nsys" /tmp/rp_prof.nsys-rep >/dev/null 2>&1
+      for f in "$out"/nsys*.csv; do echo "== $f"; head -n 16 "$f" | cut -c1-220; done ;;
     plan-cpu)
-      run plan_cpu 200 reconplan plan -c "$configs/paper-goth1.yaml" --set backend.plugin=cpu \
+      run plan_cpu 200 reconplan plan -q -c "$configs/paper-goth1.yaml" --set backend.plugin=cpu \
         --set optimizer.max_time_s=120 -o /tmp/plan_cpu
-      cp /tmp/plan_cpu/summary.json "$out/plan_cpu_summary.json" 2>/dev/null ;;
+      summarize plan_cpu ;;
     *) echo "device_run: unknown step '$step'" | tee -a "$out/run.log" ;;
   esac
 done

@@ -148,7 +148,8 @@ int check_correctness() {
   for (std::size_t k = 0; k < views.size(); ++k) cands.push_back(to_candidate(views[k], true, k));
   DeviceBuffer<DeviceCandidate> d_cands;
   d_cands.upload(cands, "candidates");
-  VisibilityPass pass(scene, 1u << 20);
+  SyncProfile profile;
+  VisibilityPass pass(scene, 1u << 20, profile);
   std::vector<std::vector<std::uint32_t>> gpu(views.size());
   pass.run(d_cands.data(), cands.size(), rules, nullptr, [&](const VisibleGroup& g) {
     const std::uint32_t n = g.num_queries;
@@ -205,7 +206,8 @@ void benchmark(std::size_t target, int reps) {
   VisibilityRules rules;
   rules.frustum = frustum_shape(camera, 1.0);
   const std::vector<ViewPose> views = nadir_grid(30.0f, 5.0f, 110.0f);
-  VisibilityPass pass(scene, 1u << 24);
+  SyncProfile profile;
+  VisibilityPass pass(scene, 1u << 24, profile);
   for (int use_frustum = 0; use_frustum <= 1; ++use_frustum) {
     std::vector<DeviceCandidate> cands;
     for (std::size_t k = 0; k < views.size(); ++k) cands.push_back(to_candidate(views[k], use_frustum, k));
