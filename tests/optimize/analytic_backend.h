@@ -3,7 +3,8 @@
 // scheduler can be tested without ray casting:
 //   - a view at p sees sample s iff |p − x_s| ≤ d_max and p lies on the side the normal faces;
 //   - h(s) = Σ_{i<j seeing s} scale · w_i · w_j with w = 1 − d/d_max (pairwise, like Eq. 6);
-//   - O = Σ sample_cost(h, count) (engine/objective.h), ΔO exact by recomputation.
+//   - O = Σ sample_cost(h, count) (engine/objective.h), ΔO exact by recomputation (for a
+//     candidate with a moving view, against the state without that view).
 // The orientation does not matter in this model; a searched orientation is nadir.
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 
 #include "reconplan/engine/backend.h"
 #include "reconplan/geometry/samples.h"
+#include "reconplan/util/error.h"
 
 namespace reconplan::test {
 
@@ -72,14 +74,23 @@ class AnalyticBackend final : public Backend {
       r.pose.position = q.position;
       r.pose.yaw_deg = q.search_orientation ? 0.0 : q.yaw_deg;
       r.pose.pitch_deg = q.search_orientation ? -90.0 : q.pitch_deg;
+      const bool moving = q.moving_view != kNoView;
+      if (moving && !(q.moving_view < poses_.size() && active_[q.moving_view])) {
+        throw Error("analytic backend: moving view " + std::to_string(q.moving_view) + " is not active");
+      }
       double delta = 0.0;
       std::uint32_t visible = 0;
       for (std::size_t s = 0; s < samples_.size(); ++s) {
         const double w_new = weight(q.position, s);
         if (w_new <= 0.0) continue;
         ++visible;
-        const double extra = scale_ * w_new * sum_w_[s];
-        delta += sample_cost(float(h_[s] + extra), count_[s] + 1, params_) - sample_cost(float(h_[s]), count_[s], params_);
+        // The state without the moving view: its pair terms and its weight leave the sample.
+        const double w_old = moving ? weight(poses_[q.moving_view].position, s) : 0.0;
+        const double sum_w = sum_w_[s] - w_old;
+        const double h = h_[s] - scale_ * w_old * sum_w;
+        const unsigned n = count_[s] - (w_old > 0.0 ? 1u : 0u);
+        const double extra = scale_ * w_new * sum_w;
+        delta += sample_cost(float(h + extra), n + 1, params_) - sample_cost(float(h), n, params_);
       }
       r.delta_objective = delta;
       r.visible_samples = visible;

@@ -81,6 +81,36 @@ TEST(ViewScheduler, IndependentSetsAreFarApartAndTheirGainsAddUp) {
   EXPECT_GT(multi, 10u) << "the 3 x 3 grid 50 m apart with d_max 30 m has independent views";
 }
 
+TEST(ViewScheduler, RelaxedSetsAreSpacedByTheirDistanceNotByTwiceDmax) {
+  auto run = [](Independence mode, double spacing) {
+    AnalyticProblem p;
+    ViewSchedulerOptions o = limited(270);
+    o.independence = mode;
+    o.relaxed_spacing_m = spacing;
+    ViewScheduler s(o, simplex());
+    s.set_record_rounds(true);
+    s.setup(p.problem);
+    const double initial = p.backend->objective();
+    const auto result = s.solve(Termination());
+    double mean_set = 0.0;
+    for (const auto& r : s.rounds()) mean_set += static_cast<double>(r.set.size()) / s.rounds().size();
+    EXPECT_LT(result.history.back().objective, initial);  // moves judged together still make progress
+    return std::make_pair(mean_set, result.details);
+  };
+  // The fake backend is not "wide": auto means exact there.
+  const auto [exact_set, exact_details] = run(Independence::Auto, 0.0);
+  EXPECT_EQ(exact_details["independence"], "exact");
+  // 3 x 3 views 50 m apart, d_max 30 m: exact sets need > 60 m plus the simplex reaches, relaxed
+  // sets (spacing d_max) may hold all nine views.
+  const auto [relaxed_set, relaxed_details] = run(Independence::Relaxed, 0.0);
+  EXPECT_EQ(relaxed_details["independence"], "relaxed");
+  EXPECT_DOUBLE_EQ(relaxed_details["relaxed_spacing_m"].get<double>(), 30.0);
+  EXPECT_GT(relaxed_set, 2.0 * exact_set);
+  // A spacing larger than the whole grid leaves one view per set.
+  const auto [single_set, single_details] = run(Independence::Relaxed, 500.0);
+  EXPECT_NEAR(single_set, 1.0, 1e-9);
+}
+
 TEST(ViewScheduler, NoAcceptedViewEverLeavesTheAirspace) {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     AnalyticProblem p(seed, 30.0, /*in_streets=*/true);

@@ -47,16 +47,26 @@ struct EngineScene {
 };
 
 /// A candidate camera position (and, unless the orientation is searched, its orientation).
+/// No view: a candidate that is evaluated as a view added to the active ones.
+inline constexpr std::uint32_t kNoView = 0xFFFFFFFFu;
+
 struct CandidateQuery {
   Vec3d position = Vec3d::Zero();
   bool search_orientation = true;  ///< false: evaluate exactly `yaw_deg`, `pitch_deg`
   double yaw_deg = 0.0;
   double pitch_deg = -90.0;
+  /// An active view that the candidate would replace (kNoView: none). The candidate is then
+  /// evaluated as if that view were deactivated, without changing the state: its ΔO equals
+  /// deactivate_views({moving_view}) followed by this query without moving_view (bit for bit
+  /// on a backend that updates h incrementally). Lets optimizers evaluate moves of many views in
+  /// one batch, each against all the other views in place.
+  std::uint32_t moving_view = kNoView;
 };
 
 struct CandidateResult {
   ViewPose pose;                     ///< the orientation chosen (or given)
-  double delta_objective = 0.0;      ///< O(after activating a view at pose) − O(now); < 0 is better
+  double delta_objective = 0.0;      ///< O(after activating a view at pose) − O(now, without the
+                                     ///< moving view if one is named); < 0 is better
   std::uint32_t visible_samples = 0; ///< samples in the real frustum, facing, unoccluded, ≤ d_max,
                                      ///< that can still gain (h < h_max; others are never ray-cast)
 };

@@ -22,4 +22,15 @@ RECONPLAN_HD float sample_cost(float h, unsigned num_observations, ObjectivePara
   return deficit * deficit + (num_observations == 0 ? p.lambda : 0.0f);
 }
 
+/// h of a sample after one ray joined (signed_delta = +Δh) or left (−Δh) its list, given the
+/// list's new length: the ray's pair terms are added or taken away, and a list of fewer than two
+/// rays has no pairs (exactly 0, whatever rounding accumulated). Every backend updates h and
+/// evaluates moving views with this one function, so a move evaluated in place and the same move
+/// made by deactivation give bit-identical h.
+RECONPLAN_HD float h_after_change(float h, float signed_delta, unsigned count_after) {
+  if (count_after < 2) return 0.0f;
+  const float v = h + signed_delta;
+  return v > 0.0f ? v : 0.0f;
+}
+
 }  // namespace reconplan

@@ -37,10 +37,11 @@ inline void check_pose_count(const char* backend, std::size_t num_ids, std::size
   }
 }
 
-/// Throws Error if evaluate_candidates got a different number of results than queries, or a
-/// query with a non-finite position or orientation.
-inline void check_candidate_queries(const char* backend, std::span<const CandidateQuery> queries,
-                                    std::size_t num_results) {
+/// Throws Error if evaluate_candidates got a different number of results than queries, a query
+/// with a non-finite position or orientation, or a moving view that is not an active view.
+template <class IsActive>
+void check_candidate_queries(const char* backend, std::span<const CandidateQuery> queries, std::size_t num_results,
+                             std::size_t num_views, IsActive&& is_active) {
   const std::string prefix = std::string(backend) + " backend: evaluate_candidates: ";
   if (queries.size() != num_results) {
     throw Error(prefix + std::to_string(queries.size()) + " queries but " + std::to_string(num_results) + " results");
@@ -48,6 +49,10 @@ inline void check_candidate_queries(const char* backend, std::span<const Candida
   for (const auto& q : queries) {
     if (!q.position.allFinite() || !std::isfinite(q.yaw_deg) || !std::isfinite(q.pitch_deg)) {
       throw Error(prefix + "a candidate has a non-finite position or orientation");
+    }
+    if (q.moving_view != kNoView && (q.moving_view >= num_views || !is_active(q.moving_view))) {
+      throw Error(prefix + "a candidate's moving view " + std::to_string(q.moving_view) +
+                  " is not an active view (" + std::to_string(num_views) + " views)");
     }
   }
 }

@@ -190,10 +190,6 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     slots[k].id = set[k];
     slots[k].current = backend.view(set[k]);
   }
-  {
-    ScopedTimer timer(times_.deactivate);
-    backend.deactivate_views(set);
-  }
   ScopedTimer search_timer(times_.search);  // everything below but the backend calls (subtracted)
   for (Slot& s : slots) {
     auto rng = derive_stream(problem_.seed, StreamPurpose::ViewRound, s.id, round);
@@ -212,6 +208,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
         q.search_orientation = false;
         q.yaw_deg = s.current.yaw_deg;
         q.pitch_deg = s.current.pitch_deg;
+        q.moving_view = s.id;
         queries.push_back(q);
       }
     }
@@ -232,6 +229,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
           CandidateQuery q;
           q.position = s.asked[i];
           q.search_orientation = true;
+          q.moving_view = s.id;  // judged against every other view in place
           queries.push_back(q);
         } else {
           s.query_of.push_back(-1);
@@ -277,14 +275,11 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     }
   }
 
-  std::vector<ViewPose> poses;
-  poses.reserve(slots.size());
   RoundRecord record;
   record.set = set;
   record.objective_before = objective_before;
   for (const Slot& s : slots) {
-    poses.push_back(s.has_best ? s.best : s.current);
-    views_[s.id].search->round_finished(poses.back().position, s.has_best);
+    views_[s.id].search->round_finished((s.has_best ? s.best : s.current).position, s.has_best);
     ++views_[s.id].times_optimized;
     if (s.has_best) {
       record.moved.push_back(s.id);
@@ -292,13 +287,17 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
       record.predicted_change += s.best_delta - s.current_delta;
     }
   }
-  {
-    const double before = times_.activate;
+  if (!record.moved.empty()) {  // only views that move change the state
+    const double before = times_.deactivate + times_.activate;
+    {
+      ScopedTimer timer(times_.deactivate);
+      backend.deactivate_views(record.moved);
+    }
     {
       ScopedTimer timer(times_.activate);
-      backend.activate_views(set, poses);
+      backend.activate_views(record.moved, record.new_poses);
     }
-    times_.search -= times_.activate - before;
+    times_.search -= times_.deactivate + times_.activate - before;
   }
   const double objective_after = backend.objective();
   if (record_rounds_) {

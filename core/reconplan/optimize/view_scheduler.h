@@ -3,23 +3,25 @@
 // per-view position search, which a LocalSearchStrategy supplies.
 //
 // One round:
-//   1. select a set of mutually independent views: views are visited in a random order where
-//      views optimized less often come first with higher probability (weighted sampling without
-//      replacement), and a view joins the set if it is far enough from every view already in it:
-//      `exact` independence: farther than 2·d_max plus both views' search reaches (their
-//      candidates then see disjoint samples, so optimizing them together equals optimizing them
-//      one after the other); `relaxed` independence: farther than `relaxed_spacing_m` (default
-//      d_max, as the original research code does), so that many more views share a round and a
-//      GPU gets wide batches; views in one set may then see some samples in common, each move is
-//      judged with the other views of the set absent, and the next round re-evaluates every
-//      vertex against the state the round left (docs/algorithms.md). `auto`: relaxed where the
+//   1. select a set of views: views are visited in a random order where views optimized less
+//      often come first with higher probability (weighted sampling without replacement), and a
+//      view joins the set if it is far enough from every view already in it. `exact`
+//      independence: farther than 2·d_max plus both views' search reaches (their candidates then
+//      see disjoint samples, so optimizing them together equals optimizing them one after the
+//      other); `relaxed` independence: at least `relaxed_spacing_m` apart (default d_max, as the
+//      original research code), so that many more views share a round and a GPU gets wide
+//      batches; two views of a set may then see samples in common, and their moves, each judged
+//      with all other views in place, are made together (a Jacobi step; the next round
+//      re-evaluates every vertex against the state the round left). `auto`: relaxed where the
 //      backend prefers wide batches (cuda), exact elsewhere;
-//   2. deactivate the set; evaluate each view's current pose (exact orientation) and, phase by
-//      phase, all candidates that the views' searches ask for, in ONE evaluate_candidates call per
-//      phase, with the orientation searched at every candidate;
+//   2. evaluate each view's current pose (exact orientation) and, phase by phase, all candidates
+//      that the views' searches ask for, in ONE evaluate_candidates call per phase, with the
+//      orientation searched at every candidate; every candidate names its view as the moving
+//      view (CandidateQuery::moving_view), so it is judged against the state without that view
+//      while all views stay active;
 //   3. each view takes the best safe candidate if it beats its current pose (raw ΔO and penalised
 //      cost), so every accepted move lowers O at the time it is accepted (under exact
-//      independence); activate the set.
+//      independence); the views that move are deactivated and activated at their new poses.
 // One iteration = one view optimized. Termination: the summed gain of the last `window`
 // iterations below `threshold`·O, max iterations, max wall time, or the external Termination.
 //

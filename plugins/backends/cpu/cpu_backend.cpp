@@ -25,7 +25,7 @@ namespace reconplan::cpu {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr std::uint32_t kCandidateView = 0xFFFFFFFFu;  // rays of a candidate pair with every listed ray
+constexpr std::uint32_t kCandidateView = kNoView;  // rays of a candidate pair with every listed ray
 constexpr std::uint32_t kChunkSamples = 2048;          // samples per parallel work item
 
 std::uint64_t now_ns() {
@@ -178,7 +178,7 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
   std::vector<std::uint32_t> kept;
   kept.reserve(cells.size());
   for (std::uint32_t c : cells) {
-    if (f.only_open && open_in_cell_[c] == 0) continue;
+    if (f.only_open && open_in_cell_[c] == 0 && !(f.moving && f.moving->in_cell[c])) continue;
     if (f.shape == Filter::Shape::Frustum) {
       if (cell_outside_frustum(f, c)) continue;
     } else if (cone_cull) {
@@ -209,6 +209,7 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
   const float eps = static_cast<float>(ray_epsilon_m_);
   const float centre[3] = {f.centre.x(), f.centre.y(), f.centre.z()};
   const bool open_only = f.only_open;
+  const MovingView* moving = f.moving;
   const float h_max = objective_params_.h_max;
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, num_chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -220,7 +221,7 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
       for (std::uint32_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
         const std::uint32_t c = kept[i];
         for (std::uint32_t s = grid_->cell_begin(c); s < grid_->cell_end(c); ++s) {
-          if (open_only && !(h_[s] < h_max)) continue;
+          if (open_only && !(h_[s] < h_max) && !(moving && moving->find(s) >= 0)) continue;
           const float vx = px_[s] - centre[0], vy = py_[s] - centre[1], vz = pz_[s] - centre[2];
           const float d2 = vx * vx + vy * vy + vz * vz;
           if (d2 > r2 || d2 <= 0.0f) continue;
@@ -321,8 +322,7 @@ void CpuBackend::apply_h_changes(std::span<const std::uint32_t> samples, std::sp
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::uint32_t s = samples[k];
     const bool was_open = h_[s] < h_max;
-    // A list of fewer than two rays has no pairs: exactly 0, whatever rounding accumulated.
-    h_[s] = store_.count(s) < 2 ? 0.0f : std::max(0.0f, h_[s] + sign * delta_h[k]);
+    h_[s] = h_after_change(h_[s], sign * delta_h[k], store_.count(s));
     const bool open = h_[s] < h_max;
     if (was_open != open) open ? ++open_in_cell_[cell_of_[s]] : --open_in_cell_[cell_of_[s]];
     delta += sample_cost(h_[s], store_.count(s), objective_params_) - old_cost[k];
@@ -433,10 +433,31 @@ void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<co
   for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);
 }
 
-CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q) const {
+std::ptrdiff_t CpuBackend::MovingView::find(std::uint32_t s) const {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), s);
+  return it != samples.end() && *it == s ? it - samples.begin() : -1;
+}
+
+CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
+  MovingView m;
+  m.id = id;
+  m.samples = views_[id].samples;
+  const std::vector<float> delta_h = h_changes(m.samples, store_.rays_of(m.samples, id));
+  m.h_without.resize(m.samples.size());
+  m.in_cell.assign(grid_->num_cells(), 0);
+  for (std::size_t k = 0; k < m.samples.size(); ++k) {
+    const std::uint32_t s = m.samples[k];
+    m.h_without[k] = h_after_change(h_[s], -1.0f * delta_h[k], store_.count(s) - 1);  // as deactivate_one
+    m.in_cell[cell_of_[s]] = 1;
+  }
+  return m;
+}
+
+CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingView* moving) const {
   Filter f;
   f.centre = q.position.cast<float>();
   f.only_open = true;
+  f.moving = moving;
   ViewPose fixed;
   fixed.position = q.position;
   fixed.yaw_deg = q.yaw_deg;
@@ -451,6 +472,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q) const {
   } else {
     f = frustum_filter(fixed);
     f.only_open = true;
+    f.moving = moving;
   }
   const std::vector<std::uint32_t> ids = gather_visible(f);
 
@@ -461,15 +483,21 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q) const {
     const std::uint32_t s = ids[k];
     const float p[3] = {px_[s], py_[s], pz_[s]}, n[3] = {nx_[s], ny_[s], nz_[s]};
     queries[k].sample = s;
-    queries[k].ray = make_observation_ray(p, n, c, kCandidateView);
+    // A moving view's candidate carries its id: ray_gains then skips the view's present ray.
+    queries[k].ray = make_observation_ray(p, n, c, moving ? moving->id : kCandidateView);
     const float inv = 1.0f / queries[k].ray.distance_m;
     dx[k] = (p[0] - c[0]) * inv, dy[k] = (p[1] - c[1]) * inv, dz[k] = (p[2] - c[2]) * inv;
   }
   scene_.heuristic->ray_gains(store_.view(), queries, gain);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const std::uint32_t s = ids[k];
-    const unsigned n = store_.count(s);
-    gain[k] = sample_cost(h_[s], n, objective_params_) - sample_cost(h_[s] + gain[k], n + 1, objective_params_);
+    unsigned n = store_.count(s);
+    float h = h_[s];
+    if (const std::ptrdiff_t i = moving ? moving->find(s) : -1; i >= 0) {  // the state without the moving view
+      h = moving->h_without[static_cast<std::size_t>(i)];
+      --n;
+    }
+    gain[k] = sample_cost(h, n, objective_params_) - sample_cost(h + gain[k], n + 1, objective_params_);
   }
   const GainDirections dirs{dx, dy, dz, gain};
   const OrientationChoice choice =
@@ -485,10 +513,27 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q) const {
 
 void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   require_setup("evaluate_candidates");
-  check_candidate_queries("cpu", queries, results.size());
+  check_candidate_queries("cpu", queries, results.size(), views_.size(),
+                          [&](std::uint32_t id) { return views_[id].active; });
   const auto t0 = now_ns();
   arena_->execute([&] {
-    tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t k) { results[k] = evaluate_one(queries[k]); });
+    // Each moving view's samples and h without it, once per call.
+    std::vector<std::uint32_t> moving_ids;
+    for (const CandidateQuery& q : queries) {
+      if (q.moving_view != kNoView) moving_ids.push_back(q.moving_view);
+    }
+    std::sort(moving_ids.begin(), moving_ids.end());
+    moving_ids.erase(std::unique(moving_ids.begin(), moving_ids.end()), moving_ids.end());
+    std::vector<MovingView> moving(moving_ids.size());
+    tbb::parallel_for(std::size_t(0), moving_ids.size(),
+                      [&](std::size_t i) { moving[i] = prepare_moving_view(moving_ids[i]); });
+    auto moving_of = [&](const CandidateQuery& q) -> const MovingView* {
+      if (q.moving_view == kNoView) return nullptr;
+      const auto it = std::lower_bound(moving_ids.begin(), moving_ids.end(), q.moving_view);
+      return &moving[static_cast<std::size_t>(it - moving_ids.begin())];
+    };
+    tbb::parallel_for(std::size_t(0), queries.size(),
+                      [&](std::size_t k) { results[k] = evaluate_one(queries[k], moving_of(queries[k])); });
   });
   candidates_.fetch_add(queries.size(), std::memory_order_relaxed);
   candidate_ns_.fetch_add(now_ns() - t0, std::memory_order_relaxed);

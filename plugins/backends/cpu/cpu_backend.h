@@ -57,6 +57,18 @@ class CpuBackend final : public Backend {
 
  private:
   /// Which samples a visibility query considers (before the occlusion test).
+  /// A candidate's moving view (CandidateQuery::moving_view), prepared once per call: the samples
+  /// it sees (ascending), their h and observation count without it, and the cells holding them.
+  struct MovingView {
+    std::uint32_t id = kNoView;
+    std::vector<std::uint32_t> samples;
+    std::vector<float> h_without;
+    std::vector<std::uint8_t> in_cell;  ///< per grid cell: holds one of `samples`
+    /// Index into samples of s, or -1.
+    std::ptrdiff_t find(std::uint32_t s) const;
+  };
+  MovingView prepare_moving_view(std::uint32_t id) const;
+
   struct Filter {
     Vec3f centre = Vec3f::Zero();
     enum class Shape { Frustum, Cone, ElevationBand } shape = Shape::Frustum;
@@ -65,6 +77,7 @@ class CpuBackend final : public Backend {
     float cos_cone = -1.0f;      ///< Cone and cell culling
     float min_uz = -1.0f, max_uz = 1.0f;  ///< ElevationBand: z of the unit direction camera → sample
     bool only_open = false;      ///< skip samples with h ≥ h_max (their gain is 0 whatever happens)
+    const MovingView* moving = nullptr;  ///< only_open: also keep its samples (without it they may be open)
     /// Frustum: world-space normals of its four side planes and its image plane, pointing out of
     /// it; a point p is outside if planes[i]·(p − centre) > 0 for some i (cell culling).
     float planes[5][3] = {};
@@ -77,7 +90,7 @@ class CpuBackend final : public Backend {
   /// Observation rays of view `view_id` at `position` for the given internal samples.
   std::vector<ObservationRay> observation_rays(const Vec3d& position, std::span<const std::uint32_t> samples,
                                                std::uint32_t view_id) const;
-  CandidateResult evaluate_one(const CandidateQuery& query) const;
+  CandidateResult evaluate_one(const CandidateQuery& query, const MovingView* moving) const;
   void activate_one(std::uint32_t id, const ViewPose& pose);
   void deactivate_one(std::uint32_t id);
   /// Δh of each sample if `rays[k]` joined (or, already in the list, left) the list of

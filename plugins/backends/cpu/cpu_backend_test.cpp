@@ -266,6 +266,56 @@ TEST(CpuBackend, CandidatesAreIndependentAndBatchedLikeSingle) {
   EXPECT_GT(stats["rays_cast"].get<std::uint64_t>(), 0u);
 }
 
+// A candidate naming a moving view is judged in place exactly as after deactivating that view,
+// and the state stays untouched.
+TEST(CpuBackend, MovingViewCandidatesEqualDeactivatingTheViewFirst) {
+  auto e = make_engine(testing::town(), 2.0, 35.0);
+  Backend& b = *e->backend;
+  std::vector<ViewPose> views;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) views.push_back(pose(-12 + 12 * i, -12 + 12 * j, 24, 30.0 * (i + j), -70));
+  b.set_views(views);
+  const std::uint32_t moving = 4;  // the centre view: its samples are seen by its neighbours too
+  std::vector<CandidateQuery> queries;
+  for (int k = 0; k < 6; ++k) {
+    CandidateQuery q;
+    q.position = views[moving].position + Vec3d(3.0 * (k % 3) - 3.0, 2.0 * (k / 3), 1.5 * k - 2.0);
+    q.search_orientation = k % 2 == 0;
+    q.yaw_deg = 40.0 * k;
+    q.pitch_deg = -60.0;
+    q.moving_view = moving;
+    queries.push_back(q);
+  }
+  queries[5].position = views[moving].position;  // staying put: ΔO of the view's own pose
+  queries[5].yaw_deg = views[moving].yaw_deg;
+  queries[5].pitch_deg = views[moving].pitch_deg;
+  const double before = b.objective();
+  std::vector<CandidateResult> in_place(queries.size()), after(queries.size());
+  b.evaluate_candidates(queries, in_place);
+  EXPECT_EQ(b.objective(), before);
+  EXPECT_TRUE(b.is_active(moving));
+
+  const std::uint32_t ids[] = {moving};
+  const double removal = b.removal_delta(moving);
+  b.deactivate_views(ids);
+  EXPECT_NEAR(b.objective() - before, removal, 1e-6 * before);
+  std::vector<CandidateQuery> plain = queries;
+  for (CandidateQuery& q : plain) q.moving_view = kNoView;
+  b.evaluate_candidates(plain, after);
+  for (std::size_t k = 0; k < queries.size(); ++k) {
+    EXPECT_EQ(in_place[k].delta_objective, after[k].delta_objective) << "candidate " << k;
+    EXPECT_EQ(in_place[k].pose.yaw_deg, after[k].pose.yaw_deg) << "candidate " << k;
+    EXPECT_EQ(in_place[k].pose.pitch_deg, after[k].pose.pitch_deg) << "candidate " << k;
+  }
+  // Staying put undoes the removal: its ΔO is minus the removal's.
+  EXPECT_NEAR(in_place[5].delta_objective, -removal, 1e-6 * before);
+  EXPECT_LT(in_place[5].delta_objective, 0.0);
+
+  // A moving view that is not active is a caller error.
+  std::vector<CandidateResult> one(1);
+  EXPECT_THROW(b.evaluate_candidates({&queries[0], 1}, one), Error);
+}
+
 TEST(CpuBackend, ObservationMemoryStaysWithinSixteenBytesPerRay) {
   // 36 nadir views 4 m apart: each sample is seen by about 16 of them.
   auto e = make_engine(testing::town(), 4.0, 40.0);

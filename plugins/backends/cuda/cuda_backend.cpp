@@ -158,7 +158,7 @@ struct DeviceState {
 
   // scratch
   DeviceBuffer<std::uint32_t> slots, dirty, counters, group_begin, group_count, cursor;
-  DeviceBuffer<float> values, gains, grouped, grouped_scratch;
+  DeviceBuffer<float> values, gains, removal_gains, grouped, grouped_scratch;
   DeviceBuffer<DeviceCandidate> candidates;
   DeviceBuffer<OrientationRequest> requests;
   DeviceBuffer<OrientationResult> results;
@@ -222,14 +222,16 @@ struct DeviceState {
     c.use_frustum = 1;
     c.view_id = view_id;
     c.only_open = only_open ? 1u : 0u;
+    c.moving_view = kCandidateViewId;
     c.min_uz = -1.0f;
     c.max_uz = 1.0f;
     c.rotation = camera_rotation(pose);
     return c;
   }
-  VisibilityRules rules_now() const {
+  VisibilityRules rules_now() {
     VisibilityRules r = rules;
     r.h = h.data();
+    r.lists = lists_view();
     return r;
   }
 };
@@ -476,12 +478,14 @@ void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<c
 
 void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   require_setup("evaluate_candidates");
-  check_candidate_queries("cuda", queries, results.size());
+  check_candidate_queries("cuda", queries, results.size(), views_.size(),
+                          [&](std::uint32_t id) { return views_[id].active; });
   if (queries.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   device_->profile.call_started("evaluate_candidates");
   DeviceState& d = *device_;
   const std::size_t k = queries.size();
+  bool any_moving = false;
   std::vector<DeviceCandidate> cands(k);
   std::vector<OrientationRequest> requests(k);
   for (std::size_t i = 0; i < k; ++i) {
@@ -490,7 +494,13 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     pose.position = q.position;
     pose.yaw_deg = q.yaw_deg;
     pose.pitch_deg = q.pitch_deg;
-    cands[i] = d.frustum_candidate(pose, kCandidateViewId, true);
+    // A moving view's candidate carries its id: ray gains then skip the view's present ray.
+    const bool moving = q.moving_view != kNoView;
+    cands[i] = d.frustum_candidate(pose, moving ? q.moving_view : kCandidateViewId, true);
+    if (moving) {
+      cands[i].moving_view = q.moving_view;
+      any_moving = true;
+    }
     OrientationRequest& r = requests[i];
     r = OrientationRequest{};
     r.search = q.search_orientation ? 1u : 0u;
@@ -519,6 +529,16 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
       d.gains.reserve_discard(g.num_queries, "ray gains");
       scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(), d.stream);
     }
+    MovingRemoval removal;
+    if (g.removal_index) {  // the moving views' rays: their pair terms give h without them
+      d.removal_gains.reserve_discard(std::max<std::uint32_t>(g.num_removal, 1), "ray gains");
+      if (g.num_removal > 0) {
+        scene_.heuristic->device_ray_gains(d.lists_view(), g.removal, g.num_removal, d.removal_gains.data(),
+                                           d.stream);
+      }
+      removal.index = g.removal_index;
+      removal.delta_h = d.removal_gains.data();
+    }
     d.group_count.reserve_discard(m, "candidate groups");
     d.group_count.fill_zero(d.stream, "candidate groups");
     launch_count_per_candidate(g.candidate, g.num_queries, g.first_candidate, d.group_count.data(), d.stream);
@@ -535,8 +555,8 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     d.grouped.reserve_discard(4 * std::max<std::size_t>(acc, 1), "grouped candidate samples");
     d.grouped_scratch.reserve_discard(4 * std::max<std::size_t>(acc, 1), "grouped candidate samples");
     launch_group_gains(g.queries, g.candidate, d.gains.data(), g.num_queries, d.h.data(), d.count.data(), d.params,
-                       d.scene->samples(), d.candidates.data(), g.first_candidate, d.cursor.data(), d.grouped.data(),
-                       d.stream);
+                       d.scene->samples(), d.candidates.data(), g.first_candidate, removal, d.cursor.data(),
+                       d.grouped.data(), d.stream);
     d.results.reserve_discard(m, "candidate results");
     launch_orientation_search(d.tables->view(), d.requests.data() + g.first_candidate, m, d.group_begin.data(),
                               d.group_count.data(), d.grouped.data(), d.grouped_scratch.data(), d.results.data(),
@@ -545,7 +565,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
                                m * sizeof(OrientationResult), cudaMemcpyDeviceToHost, d.stream),
                "reading candidate results");
     d.sync("searching orientations");
-  });
+  }, any_moving);
   const OrientationGrid& grid = d.search->grid();
   for (std::size_t i = 0; i < k; ++i) {
     const OrientationResult& r = host_results[i];

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "device_buffer.h"
-#include "device_types.h"
+#include "kernel_types.h"
 #include "bvh_traversal_types.h"
 #include "sah_bvh.h"
 #include "sample_clusters.h"

@@ -109,8 +109,7 @@ __global__ void apply_ray_changes_kernel(const RayGainQuery* __restrict__ q, con
   if (i >= n) return;
   const std::uint32_t s = q[i].sample;
   if (touched[s] != 1) return;  // several rays changed: recomputed from the list instead
-  // A list of fewer than two rays has no pairs: exactly 0, whatever rounding accumulated.
-  h[s] = count[s] < 2 ? 0.0f : fmaxf(0.0f, h[s] + sign * delta_h[i]);
+  h[s] = h_after_change(h[s], sign * delta_h[i], count[s]);
 }
 
 __global__ void find_rays_of_views_kernel(DeviceLists lists, const std::uint8_t* __restrict__ removed,
@@ -158,12 +157,17 @@ __global__ void group_gains_kernel(const RayGainQuery* __restrict__ q, const std
                                    const float* __restrict__ delta_h, std::uint32_t n, const float* __restrict__ h,
                                    const std::uint32_t* __restrict__ count, ObjectiveParams params,
                                    DeviceSampleView samples, const DeviceCandidate* __restrict__ candidates,
-                                   std::uint32_t first, std::uint32_t* __restrict__ cursor, float4* __restrict__ grouped) {
+                                   std::uint32_t first, MovingRemoval removal, std::uint32_t* __restrict__ cursor,
+                                   float4* __restrict__ grouped) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const std::uint32_t s = q[i].sample, k = candidate[i];
-  const unsigned c = count[s];
-  const float hs = h[s];
+  unsigned c = count[s];
+  float hs = h[s];
+  if (removal.index && removal.index[i] != kCandidateViewId) {  // the state without the moving view
+    --c;
+    hs = h_after_change(hs, -1.0f * removal.delta_h[removal.index[i]], c);  // as deactivation does
+  }
   // As the cpu backend: the cost before minus the cost with the candidate's ray added.
   const float g = sample_cost(hs, c, params) - sample_cost(hs + delta_h[i], c + 1, params);
   const float4 p = __ldg(reinterpret_cast<const float4*>(samples.position) + s);
@@ -302,10 +306,10 @@ void launch_count_per_candidate(const std::uint32_t* candidate, std::uint32_t n,
 void launch_group_gains(const RayGainQuery* queries, const std::uint32_t* candidate, const float* delta_h,
                         std::uint32_t n, const float* h, const std::uint32_t* count, ObjectiveParams params,
                         DeviceSampleView samples, const DeviceCandidate* candidates, std::uint32_t first,
-                        std::uint32_t* cursor, float* grouped, cudaStream_t stream) {
+                        MovingRemoval removal, std::uint32_t* cursor, float* grouped, cudaStream_t stream) {
   if (!n) return;
   group_gains_kernel<<<blocks_for(n), kThreads, 0, stream>>>(queries, candidate, delta_h, n, h, count, params,
-                                                             samples, candidates, first, cursor,
+                                                             samples, candidates, first, removal, cursor,
                                                              reinterpret_cast<float4*>(grouped));
   check_launch("group_gains_kernel");
 }

@@ -6,7 +6,7 @@
 
 #include <cuda_runtime.h>
 
-#include "device_types.h"
+#include "kernel_types.h"
 #include "reconplan/engine/objective.h"
 #include "reconplan/engine/observation.h"
 
@@ -66,12 +66,20 @@ void launch_objective(const float* h, const std::uint32_t* count, std::uint32_t 
 /// counts[candidate[q] - first] += 1.
 void launch_count_per_candidate(const std::uint32_t* candidate, std::uint32_t n, std::uint32_t first,
                                 std::uint32_t* counts, cudaStream_t stream);
-/// For each query: g = cost(h, n) − cost(h + Δh, n + 1) and the unit direction camera → sample,
-/// written as 4 floats (x, y, z, g) at grouped[cursor[candidate − first]++].
+/// Where a candidate's moving view has a ray in the query's list: removal ray index[q] (or
+/// kCandidateViewId) and that ray's pair terms delta_h[index[q]]. Both null: no moving views.
+struct MovingRemoval {
+  const std::uint32_t* index = nullptr;
+  const float* delta_h = nullptr;
+};
+
+/// For each query: g = cost(h, n) − cost(h + Δh, n + 1), with h and n those without the moving
+/// view where it sees the sample, and the unit direction camera → sample, written as 4 floats
+/// (x, y, z, g) at grouped[cursor[candidate − first]++].
 void launch_group_gains(const RayGainQuery* queries, const std::uint32_t* candidate, const float* delta_h,
                         std::uint32_t n, const float* h, const std::uint32_t* count, ObjectiveParams params,
                         DeviceSampleView samples, const DeviceCandidate* candidates, std::uint32_t first,
-                        std::uint32_t* cursor, float* grouped, cudaStream_t stream);
+                        MovingRemoval removal, std::uint32_t* cursor, float* grouped, cudaStream_t stream);
 
 // --- removal ΔO ------------------------------------------------------------------------------------
 /// Appends (sample, ray of `view`) for every list holding a ray of `view`.

@@ -9,7 +9,7 @@
 
 #include <cuda_runtime.h>
 
-#include "device_types.h"
+#include "kernel_types.h"
 
 namespace reconplan::cuda {
 

@@ -112,6 +112,20 @@ __global__ void __launch_bounds__(256) trace_items_kernel(const WorkItem* __rest
       out.queries[slot] = q;
       out.candidate[slot] = item.candidate;
     }
+    if (out.removal) {
+      int at = -1;
+      if (visible && slot < out.capacity && c.moving_view != kCandidateViewId) {
+        at = find_view_ray(rules.lists, first + lane, c.moving_view);
+      }
+      const std::uint32_t removal_slot = warp_append(at >= 0, out.removal_counter);
+      if (visible && slot < out.capacity) {
+        out.removal_index[slot] = at >= 0 ? removal_slot : kCandidateViewId;
+        if (at >= 0) {
+          const std::uint32_t s = first + lane;
+          out.removal[removal_slot] = RayGainQuery{s, rules.lists.rays[rules.lists.offset[s] + at]};
+        }
+      }
+    }
   }
   // One 64-bit atomic per warp for the ray statistics.
   for (int offset = 16; offset > 0; offset >>= 1) traced += __shfl_down_sync(kFullMask, traced, offset);

@@ -7,7 +7,7 @@
 #include <cuda_runtime.h>
 
 #include "bvh_traversal_types.h"
-#include "device_types.h"
+#include "kernel_types.h"
 #include "reconplan/engine/observation.h"
 
 namespace reconplan::cuda {
@@ -29,6 +29,12 @@ struct VisibleQueries {
   std::uint32_t capacity = 0;            ///< must be >= 32 · number of items (never overflows)
   std::uint32_t* counter = nullptr;      ///< device counter of written entries
   unsigned long long* rays_traced = nullptr;  ///< device counter of occlusion rays cast
+  // For candidates with a moving view: the view's ray in each visible sample's list, compacted
+  // (removal[removal_index[slot]]; removal_index[slot] = kCandidateViewId where it has none).
+  // Null when no candidate of the launch has a moving view.
+  RayGainQuery* removal = nullptr;
+  std::uint32_t* removal_index = nullptr;
+  std::uint32_t* removal_counter = nullptr;
 };
 
 /// One warp per item: lane i handles sample first + i of the item's cluster.

@@ -11,13 +11,14 @@ VisibilityPass::VisibilityPass(const DeviceScene& scene, std::uint32_t max_queri
   const std::uint32_t capacity = std::max<std::uint32_t>(max_queries, 64 * 1024);
   queries_.allocate(capacity, "visible-sample queries");
   query_candidate_.allocate(capacity, "visible-sample queries");
-  counters_.allocate(2, "counters");
+  counters_.allocate(3, "counters");
   rays_counter_.allocate(1, "counters");
   check_cuda(cudaMemset(rays_counter_.data(), 0, sizeof(unsigned long long)), "cudaMemset");
 }
 
 void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_candidates, const VisibilityRules& rules,
-                         cudaStream_t stream, const std::function<void(const VisibleGroup&)>& fn) {
+                         cudaStream_t stream, const std::function<void(const VisibleGroup&)>& fn,
+                         bool with_removal) {
   if (num_candidates == 0) return;
   const DeviceSampleView samples = scene_.samples();
   // 1. Count the work items of every candidate.
@@ -49,7 +50,7 @@ void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_ca
     if (items > 0) {
       // 3. Cull (emit) and trace the group.
       items_.reserve_discard(items, "candidate work items");
-      check_cuda(cudaMemsetAsync(counters_.data(), 0, 2 * sizeof(std::uint32_t), stream), "cudaMemsetAsync");
+      check_cuda(cudaMemsetAsync(counters_.data(), 0, 3 * sizeof(std::uint32_t), stream), "cudaMemsetAsync");
       launch_cull_clusters(candidates, first, end - first, samples, rules, items_.data(),
                            static_cast<std::uint32_t>(items_.capacity()), counters_.data(), nullptr, stream);
       VisibleQueries out;
@@ -58,16 +59,29 @@ void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_ca
       out.capacity = static_cast<std::uint32_t>(queries_.capacity());
       out.counter = counters_.data() + 1;
       out.rays_traced = rays_counter_.data();
+      if (with_removal) {  // as large as the query buffer: at most one removal ray per query
+        removal_.reserve_discard(queries_.capacity(), "moving views' rays");
+        removal_index_.reserve_discard(queries_.capacity(), "moving views' rays");
+        out.removal = removal_.data();
+        out.removal_index = removal_index_.data();
+        out.removal_counter = counters_.data() + 2;
+      }
       launch_trace_items(items_.data(), static_cast<std::uint32_t>(items), candidates, samples, scene_.bvh(), rules,
                          out, stream);
-      std::uint32_t visible = 0;
-      check_cuda(cudaMemcpyAsync(&visible, counters_.data() + 1, sizeof visible, cudaMemcpyDeviceToHost, stream),
+      std::uint32_t found[2] = {0, 0};  // visible samples, moving views' rays
+      check_cuda(cudaMemcpyAsync(found, counters_.data() + 1, sizeof found, cudaMemcpyDeviceToHost, stream),
                  "reading the visible-sample count");
       check_cuda(cudaMemcpyAsync(&rays_traced_, rays_counter_.data(), sizeof rays_traced_, cudaMemcpyDeviceToHost,
                                  stream),
                  "reading the ray count");
       profile_.sync(stream, "tracing visibility rays");
-      fn(VisibleGroup{queries_.data(), query_candidate_.data(), visible, first, end - first});
+      VisibleGroup group{queries_.data(), query_candidate_.data(), found[0], first, end - first};
+      if (with_removal) {
+        group.removal = removal_.data();
+        group.removal_index = removal_index_.data();
+        group.num_removal = found[1];
+      }
+      fn(group);
     } else {
       fn(VisibleGroup{queries_.data(), query_candidate_.data(), 0, first, end - first});
     }

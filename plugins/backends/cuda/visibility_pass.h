@@ -25,6 +25,10 @@ struct VisibleGroup {
   std::uint32_t num_queries;
   std::uint32_t first_candidate;
   std::uint32_t num_candidates;
+  // With moving views (run(..., with_removal = true)): see VisibleQueries; null otherwise.
+  const RayGainQuery* removal = nullptr;
+  const std::uint32_t* removal_index = nullptr;
+  std::uint32_t num_removal = 0;
 };
 
 class VisibilityPass {
@@ -35,8 +39,10 @@ class VisibilityPass {
 
   /// Calls fn(group) for every group in candidate order. fn enqueues its work on `stream`; the
   /// buffers are reused after it returns, which is safe because all work is on that stream.
+  /// `with_removal`: some candidate has a moving view, so its rays in the visible samples' lists
+  /// are reported too.
   void run(const DeviceCandidate* candidates, std::uint32_t num_candidates, const VisibilityRules& rules,
-           cudaStream_t stream, const std::function<void(const VisibleGroup&)>& fn);
+           cudaStream_t stream, const std::function<void(const VisibleGroup&)>& fn, bool with_removal = false);
 
   unsigned long long rays_traced() const { return rays_traced_; }
 
@@ -47,7 +53,9 @@ class VisibilityPass {
   DeviceBuffer<RayGainQuery> queries_;
   DeviceBuffer<std::uint32_t> query_candidate_;
   DeviceBuffer<std::uint32_t> per_candidate_;
-  DeviceBuffer<std::uint32_t> counters_;           ///< [0] items, [1] queries
+  DeviceBuffer<RayGainQuery> removal_;
+  DeviceBuffer<std::uint32_t> removal_index_;
+  DeviceBuffer<std::uint32_t> counters_;           ///< [0] items, [1] queries, [2] removal rays
   DeviceBuffer<unsigned long long> rays_counter_;
   std::vector<std::uint32_t> host_counts_;
   unsigned long long rays_traced_ = 0;

@@ -6,7 +6,7 @@
 // that some frustum within the pitch range can contain), and the segment from the camera towards
 // the sample, stopping ray_epsilon_m short of it, is unoccluded.
 #include "bvh_traversal.cuh"
-#include "device_types.h"
+#include "kernel_types.h"
 
 namespace reconplan::cuda {
 
@@ -14,11 +14,23 @@ __device__ __forceinline__ float4 load_float4(const float* base, std::uint32_t i
   return __ldg(reinterpret_cast<const float4*>(base) + index);
 }
 
+/// Position of `view`'s ray in the observation list of sample s, or -1.
+__device__ __forceinline__ int find_view_ray(const ObservationListsView& lists, std::uint32_t s, std::uint32_t view) {
+  const ObservationRay* r = lists.rays + lists.offset[s];
+  for (std::uint32_t k = 0, n = lists.count[s]; k < n; ++k) {
+    if (r[k].view == view) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 /// Everything of v(s, V) but occlusion. `dist` receives |p − c|.
 __device__ __forceinline__ bool sample_passes_filter(std::uint32_t s, const float4 p, const float4 n,
                                                      const DeviceCandidate& c, const VisibilityRules& rules,
                                                      float& dist) {
-  if (c.only_open && !(__ldg(rules.h + s) < rules.h_max)) return false;
+  if (c.only_open && !(__ldg(rules.h + s) < rules.h_max) &&
+      !(c.moving_view != kCandidateViewId && find_view_ray(rules.lists, s, c.moving_view) >= 0)) {
+    return false;  // saturated, and stays so: the moving view (if any) does not see it
+  }
   const float vx = __fsub_rn(p.x, c.position[0]), vy = __fsub_rn(p.y, c.position[1]),
               vz = __fsub_rn(p.z, c.position[2]);
   const float d2 = __fadd_rn(__fadd_rn(__fmul_rn(vx, vx), __fmul_rn(vy, vy)), __fmul_rn(vz, vz));

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "cuda_backend.h"
+#include "reconplan/engine/backend.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/icosphere.h"
 #include "reconplan/geometry/samples.h"
@@ -312,6 +313,48 @@ TEST(CudaParity, IncrementalUpdatesMatchARebuildAndTheirPredictions) {
   EXPECT_EQ(id, views.size());
   EXPECT_TRUE(e->cuda->is_active(id));
   EXPECT_LT(e->cuda->objective(), incremental);
+}
+
+// Moves judged in place (CandidateQuery::moving_view) equal the same candidates after
+// deactivating the view, on the device as on the cpu, and agree across the backends.
+TEST(CudaParity, MovingViewCandidatesEqualDeactivatingTheViewFirst) {
+  REQUIRE_DEVICE();
+  auto e = make_engines();
+  const auto views = network();
+  e->cpu->set_views(views);
+  e->cuda->set_views(views);
+  const std::uint32_t moving = 5;
+  std::vector<CandidateQuery> q;
+  for (int k = 0; k < 8; ++k) {
+    CandidateQuery c;
+    c.position = views[moving].position + Vec3d(2.0 * (k % 4) - 3.0, 1.5 * (k / 4), k - 3.0);
+    c.search_orientation = k % 2 == 0;
+    c.yaw_deg = 45.0 * k;
+    c.pitch_deg = -60.0;
+    c.moving_view = moving;
+    q.push_back(c);
+  }
+  std::vector<CandidateResult> gpu_in_place(q.size()), gpu_after(q.size()), cpu_in_place(q.size());
+  const double before = e->cuda->objective();
+  e->cuda->evaluate_candidates(q, gpu_in_place);
+  e->cpu->evaluate_candidates(q, cpu_in_place);
+  EXPECT_EQ(e->cuda->objective(), before);
+  const std::uint32_t ids[] = {moving};
+  e->cuda->deactivate_views(ids);
+  std::vector<CandidateQuery> plain = q;
+  for (CandidateQuery& c : plain) c.moving_view = kNoView;
+  e->cuda->evaluate_candidates(plain, gpu_after);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    EXPECT_EQ(gpu_in_place[k].delta_objective, gpu_after[k].delta_objective) << "candidate " << k;
+    EXPECT_EQ(gpu_in_place[k].pose.yaw_deg, gpu_after[k].pose.yaw_deg) << "candidate " << k;
+    EXPECT_EQ(gpu_in_place[k].pose.pitch_deg, gpu_after[k].pose.pitch_deg) << "candidate " << k;
+    if (gpu_in_place[k].pose.yaw_deg == cpu_in_place[k].pose.yaw_deg &&
+        gpu_in_place[k].pose.pitch_deg == cpu_in_place[k].pose.pitch_deg) {
+      EXPECT_LE(std::abs(gpu_in_place[k].delta_objective - cpu_in_place[k].delta_objective),
+                1e-4 * std::abs(cpu_in_place[k].delta_objective) + 10.0 * (2 + cpu_in_place[k].visible_samples / 500))
+          << "candidate " << k;
+    }
+  }
 }
 
 TEST(CudaParity, ClosestHitsAgreeWithTheCpuBackend) {

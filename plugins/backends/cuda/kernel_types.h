@@ -6,6 +6,7 @@
 
 #include "reconplan/engine/frustum.h"
 #include "reconplan/engine/objective.h"
+#include "reconplan/engine/observation.h"
 
 namespace reconplan::cuda {
 
@@ -17,7 +18,11 @@ struct VisibilityRules {
   float ray_epsilon_m = 0.02f;       ///< occlusion segments camera → sample stop this short of it
   const float* h = nullptr;          ///< per-sample h (internal order), for `only_open` candidates
   float h_max = 3.0f;
+  ObservationListsView lists{};      ///< the observation lists (device), for moving views
 };
+
+/// View id of the rays of a candidate that is not (yet) a view: pairs with every ray of a list.
+constexpr std::uint32_t kCandidateViewId = 0xffffffffu;
 
 /// A camera position to test: against its frustum, or (orientation search) against the band of
 /// directions that some frustum within the gimbal's pitch range can contain.
@@ -26,12 +31,12 @@ struct DeviceCandidate {
   std::uint32_t use_frustum;   ///< 1: `rotation`'s frustum; 0: the elevation band [min_uz, max_uz]
   std::uint32_t view_id;       ///< written into the observation rays (kCandidateViewId for candidates)
   std::uint32_t only_open;     ///< 1: skip samples with h >= h_max (their gain is 0 whatever happens)
+  std::uint32_t moving_view = kCandidateViewId;  ///< the active view the candidate replaces (kCandidateViewId: none):
+                               ///< its samples stay (without it they may be open), and each visible
+                               ///< sample's ray of that view is reported for the removal terms
   float min_uz, max_uz;        ///< band of z of the unit direction camera → sample
   CameraRotation rotation;
 };
-
-/// View id of the rays of a candidate that is not (yet) a view: pairs with every ray of a list.
-constexpr std::uint32_t kCandidateViewId = 0xffffffffu;
 
 /// A (candidate, cluster) pair that passed the box culling; processed by one warp.
 struct WorkItem {
