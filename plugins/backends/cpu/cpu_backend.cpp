@@ -178,7 +178,7 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
   std::vector<std::uint32_t> kept;
   kept.reserve(cells.size());
   for (std::uint32_t c : cells) {
-    if (f.only_open && open_in_cell_[c] == 0 && !(f.moving && f.moving->in_cell[c])) continue;
+    if (f.only_open && open_in_cell_[c] == 0 && !(f.moving && f.moving->opens_cell[c])) continue;
     if (f.shape == Filter::Shape::Frustum) {
       if (cell_outside_frustum(f, c)) continue;
     } else if (cone_cull) {
@@ -221,7 +221,11 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
       for (std::uint32_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
         const std::uint32_t c = kept[i];
         for (std::uint32_t s = grid_->cell_begin(c); s < grid_->cell_end(c); ++s) {
-          if (open_only && !(h_[s] < h_max) && !(moving && moving->find(s) >= 0)) continue;
+          if (open_only && !(h_[s] < h_max)) {
+            // Saturated, unless only the moving view keeps it there (the state without it decides).
+            const float* without = moving ? moving->find(s) : nullptr;
+            if (!without || !(*without < h_max)) continue;
+          }
           const float vx = px_[s] - centre[0], vy = py_[s] - centre[1], vz = pz_[s] - centre[2];
           const float d2 = vx * vx + vy * vy + vz * vz;
           if (d2 > r2 || d2 <= 0.0f) continue;
@@ -361,6 +365,7 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
     num_unseen_ += store_.count(s) == 0;
     if (h_[s] < objective_params_.h_max) ++open_in_cell_[cell_of_[s]];
   }
+  moving_cache_.clear();
   build_ns_ += now_ns() - t0;
 }
 
@@ -398,6 +403,7 @@ void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
   });
   view.pose = pose;
   view.active = true;
+  moving_cache_.clear();
   ++activations_;
   update_ns_ += now_ns() - t0;
 }
@@ -414,6 +420,7 @@ void CpuBackend::deactivate_one(std::uint32_t id) {
   });
   std::vector<std::uint32_t>().swap(view.samples);
   view.active = false;
+  moving_cache_.clear();
   ++deactivations_;
   update_ns_ += now_ns() - t0;
 }
@@ -433,22 +440,20 @@ void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<co
   for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);
 }
 
-std::ptrdiff_t CpuBackend::MovingView::find(std::uint32_t s) const {
-  const auto it = std::lower_bound(samples.begin(), samples.end(), s);
-  return it != samples.end() && *it == s ? it - samples.begin() : -1;
-}
-
 CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   MovingView m;
   m.id = id;
-  m.samples = views_[id].samples;
-  const std::vector<float> delta_h = h_changes(m.samples, store_.rays_of(m.samples, id));
-  m.h_without.resize(m.samples.size());
-  m.in_cell.assign(grid_->num_cells(), 0);
-  for (std::size_t k = 0; k < m.samples.size(); ++k) {
-    const std::uint32_t s = m.samples[k];
+  const std::vector<std::uint32_t>& samples = views_[id].samples;
+  const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
+  m.index_of.assign(px_.size(), -1);
+  m.h_without.resize(samples.size());
+  m.opens_cell.assign(grid_->num_cells(), 0);
+  const float h_max = objective_params_.h_max;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::uint32_t s = samples[k];
+    m.index_of[s] = static_cast<std::int32_t>(k);
     m.h_without[k] = h_after_change(h_[s], -1.0f * delta_h[k], store_.count(s) - 1);  // as deactivate_one
-    m.in_cell[cell_of_[s]] = 1;
+    if (m.h_without[k] < h_max) m.opens_cell[cell_of_[s]] = 1;
   }
   return m;
 }
@@ -493,8 +498,8 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
     const std::uint32_t s = ids[k];
     unsigned n = store_.count(s);
     float h = h_[s];
-    if (const std::ptrdiff_t i = moving ? moving->find(s) : -1; i >= 0) {  // the state without the moving view
-      h = moving->h_without[static_cast<std::size_t>(i)];
+    if (const float* without = moving ? moving->find(s) : nullptr) {  // the state without the moving view
+      h = *without;
       --n;
     }
     gain[k] = sample_cost(h, n, objective_params_) - sample_cost(h + gain[k], n + 1, objective_params_);
@@ -517,20 +522,19 @@ void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, st
                           [&](std::uint32_t id) { return views_[id].active; });
   const auto t0 = now_ns();
   arena_->execute([&] {
-    // Each moving view's samples and h without it, once per call.
-    std::vector<std::uint32_t> moving_ids;
+    // Each moving view's samples and h without it, once until the state changes.
+    std::vector<std::uint32_t> missing;
     for (const CandidateQuery& q : queries) {
-      if (q.moving_view != kNoView) moving_ids.push_back(q.moving_view);
+      if (q.moving_view != kNoView && !moving_cache_.count(q.moving_view)) missing.push_back(q.moving_view);
     }
-    std::sort(moving_ids.begin(), moving_ids.end());
-    moving_ids.erase(std::unique(moving_ids.begin(), moving_ids.end()), moving_ids.end());
-    std::vector<MovingView> moving(moving_ids.size());
-    tbb::parallel_for(std::size_t(0), moving_ids.size(),
-                      [&](std::size_t i) { moving[i] = prepare_moving_view(moving_ids[i]); });
+    std::sort(missing.begin(), missing.end());
+    missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+    std::vector<MovingView> prepared(missing.size());
+    tbb::parallel_for(std::size_t(0), missing.size(),
+                      [&](std::size_t i) { prepared[i] = prepare_moving_view(missing[i]); });
+    for (std::size_t i = 0; i < missing.size(); ++i) moving_cache_[missing[i]] = std::move(prepared[i]);
     auto moving_of = [&](const CandidateQuery& q) -> const MovingView* {
-      if (q.moving_view == kNoView) return nullptr;
-      const auto it = std::lower_bound(moving_ids.begin(), moving_ids.end(), q.moving_view);
-      return &moving[static_cast<std::size_t>(it - moving_ids.begin())];
+      return q.moving_view == kNoView ? nullptr : &moving_cache_.at(q.moving_view);
     };
     tbb::parallel_for(std::size_t(0), queries.size(),
                       [&](std::size_t k) { results[k] = evaluate_one(queries[k], moving_of(queries[k])); });

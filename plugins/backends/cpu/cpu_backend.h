@@ -11,6 +11,7 @@
 // updated by the cost differences of those samples.
 #include <atomic>
 #include <memory>
+#include <map>
 #include <vector>
 
 #include <tbb/task_arena.h>
@@ -57,15 +58,19 @@ class CpuBackend final : public Backend {
 
  private:
   /// Which samples a visibility query considers (before the occlusion test).
-  /// A candidate's moving view (CandidateQuery::moving_view), prepared once per call: the samples
-  /// it sees (ascending), their h and observation count without it, and the cells holding them.
+  /// A candidate's moving view (CandidateQuery::moving_view), prepared once per state: h of the
+  /// samples it sees as it would be without it, and which cells hold samples that it alone keeps
+  /// at h_max (open without it, so the candidate's cell and sample culling must keep them).
   struct MovingView {
     std::uint32_t id = kNoView;
-    std::vector<std::uint32_t> samples;
+    std::vector<std::int32_t> index_of;  ///< per sample: index into h_without, or -1 (not seen)
     std::vector<float> h_without;
-    std::vector<std::uint8_t> in_cell;  ///< per grid cell: holds one of `samples`
-    /// Index into samples of s, or -1.
-    std::ptrdiff_t find(std::uint32_t s) const;
+    std::vector<std::uint8_t> opens_cell;  ///< per grid cell: holds a sample open only without the view
+    /// h without the view, or nullptr if it does not see s.
+    const float* find(std::uint32_t s) const {
+      const std::int32_t i = index_of[s];
+      return i < 0 ? nullptr : &h_without[static_cast<std::size_t>(i)];
+    }
   };
   MovingView prepare_moving_view(std::uint32_t id) const;
 
@@ -147,6 +152,9 @@ class CpuBackend final : public Backend {
   mutable std::atomic<std::uint64_t> candidates_{0};
   mutable std::atomic<std::uint64_t> candidate_ns_{0};
   std::uint64_t activations_ = 0, deactivations_ = 0, update_ns_ = 0, build_ns_ = 0;
+  /// Moving views prepared since the last change of the state: an optimizer's round asks for
+  /// the same views in several calls (vertices, then trial points) without changing anything.
+  std::map<std::uint32_t, MovingView> moving_cache_;
 };
 
 }  // namespace reconplan::cpu

@@ -164,6 +164,9 @@ struct DeviceState {
   DeviceBuffer<OrientationResult> results;
   DeviceBuffer<long long> sum;
   DeviceBuffer<std::uint8_t> removed;
+  DeviceBuffer<std::uint8_t> opened;              ///< VisibilityRules::opened_by_moving
+  std::vector<std::uint32_t> opened_for;          ///< the moving views `opened` was made for
+  std::uint64_t opened_version = ~0ull, state_version = 0;  ///< state_version: bumped by every refresh
   DeviceBuffer<RayGainQuery> view_rays;
   DeviceBuffer<float> hit_rays;
   DeviceBuffer<std::uint32_t> hits;
@@ -233,6 +236,38 @@ struct DeviceState {
     r.h = h.data();
     r.lists = lists_view();
     return r;
+  }
+  /// The rays of the views marked in `removed` (as uploaded) and their pair terms with the rest of
+  /// their lists: view_rays[0, n) and gains[0, n); returns n.
+  std::uint32_t marked_view_rays(std::uint32_t num_views, const Heuristic& heuristic) {
+    view_rays.reserve_discard(std::max<std::size_t>(view_rays.capacity(), scene->num_samples()), "the views' rays");
+    clear_counters();
+    launch_find_rays_of_views(lists(), removed.data(), num_views, view_rays.data(),
+                              static_cast<std::uint32_t>(view_rays.capacity()), counters.data(), stream);
+    const std::uint32_t found = read_counter(0, "finding the views' rays");
+    if (found > view_rays.capacity()) {  // more rays than samples: grow and find them again
+      view_rays.reserve_discard(found, "the views' rays");
+      clear_counters();
+      launch_find_rays_of_views(lists(), removed.data(), num_views, view_rays.data(), found, counters.data(), stream);
+    }
+    gains.reserve_discard(std::max<std::uint32_t>(found, 1), "ray gains");
+    if (found > 0) heuristic.device_ray_gains(lists_view(), view_rays.data(), found, gains.data(), stream);
+    return found;
+  }
+  /// Marks the saturated samples that a moving view of `ids` alone keeps at h_max (once per state).
+  void prepare_moving_views(std::vector<std::uint32_t> ids, std::size_t num_views, const Heuristic& heuristic) {
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    if (ids == opened_for && opened_version == state_version) return;
+    std::vector<std::uint8_t> mask(num_views, 0);
+    for (std::uint32_t id : ids) mask[id] = 1;
+    removed.upload_async(mask, stream, "moving views");
+    const std::uint32_t n = marked_view_rays(static_cast<std::uint32_t>(num_views), heuristic);
+    opened.reserve_discard(scene->num_samples(), "samples opened by moving views");
+    opened.fill_zero(stream, "samples opened by moving views");
+    launch_mark_opened(view_rays.data(), gains.data(), n, h.data(), count.data(), params.h_max, opened.data(), stream);
+    opened_for = std::move(ids);
+    opened_version = state_version;
   }
 };
 
@@ -356,6 +391,7 @@ void CudaBackend::refresh() {
   check_cuda(cudaMemcpyAsync(&sum, d.sum.data(), sizeof sum, cudaMemcpyDeviceToHost, d.stream), "reading O");
   d.num_unseen = d.read_counter(0, "computing the objective");
   d.objective = static_cast<double>(sum) / kFixedPointScale;
+  ++d.state_version;
 }
 
 void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
@@ -438,21 +474,7 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   d.removed.upload_async(removed, d.stream, "views to deactivate");
   const auto num_views = static_cast<std::uint32_t>(removed.size());
   // The removed rays and their pair terms with the rest of their lists (lists still intact).
-  d.view_rays.reserve_discard(std::max<std::size_t>(d.view_rays.capacity(), d.scene->num_samples()), "the views' rays");
-  d.clear_counters();
-  launch_find_rays_of_views(d.lists(), d.removed.data(), num_views, d.view_rays.data(),
-                            static_cast<std::uint32_t>(d.view_rays.capacity()), d.counters.data(), d.stream);
-  const std::uint32_t found = d.read_counter(0, "finding the views' rays");
-  if (found > d.view_rays.capacity()) {  // more rays than samples: grow and find them again
-    d.view_rays.reserve_discard(found, "the views' rays");
-    d.clear_counters();
-    launch_find_rays_of_views(d.lists(), d.removed.data(), num_views, d.view_rays.data(), found, d.counters.data(),
-                              d.stream);
-  }
-  d.gains.reserve_discard(std::max<std::uint32_t>(found, 1), "ray gains");
-  if (found > 0) {
-    scene_.heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), found, d.gains.data(), d.stream);
-  }
+  const std::uint32_t found = d.marked_view_rays(num_views, *scene_.heuristic);
   launch_remove_views(d.lists(), d.removed.data(), num_views, d.touched.data(), d.stream);
   launch_apply_ray_changes(d.view_rays.data(), d.gains.data(), found, -1.0f, d.touched.data(), d.count.data(),
                            d.h.data(), d.stream);
@@ -518,12 +540,21 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
       cands[i].max_uz = d.max_uz;
     }
   }
+  VisibilityRules rules = d.rules_now();
+  if (any_moving) {
+    std::vector<std::uint32_t> moving;
+    for (const CandidateQuery& q : queries) {
+      if (q.moving_view != kNoView) moving.push_back(q.moving_view);
+    }
+    d.prepare_moving_views(std::move(moving), views_.size(), *scene_.heuristic);
+    rules.opened_by_moving = d.opened.data();
+  }
   d.candidates.upload_async(cands, d.stream, "candidates");
   d.requests.upload_async(requests, d.stream, "candidates");
   const unsigned long long rays_before = d.pass->rays_traced();
   std::vector<OrientationResult> host_results(k);
   std::vector<std::uint32_t> counts, begins;
-  d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(k), d.rules_now(), d.stream, [&](const VisibleGroup& g) {
+  d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(k), rules, d.stream, [&](const VisibleGroup& g) {
     const std::uint32_t m = g.num_candidates;
     if (g.num_queries > 0) {
       d.gains.reserve_discard(g.num_queries, "ray gains");

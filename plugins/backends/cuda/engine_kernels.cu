@@ -127,6 +127,16 @@ __global__ void find_rays_of_views_kernel(DeviceLists lists, const std::uint8_t*
   }
 }
 
+__global__ void mark_opened_kernel(const RayGainQuery* __restrict__ q, const float* __restrict__ delta_h,
+                                   std::uint32_t n, const float* __restrict__ h,
+                                   const std::uint32_t* __restrict__ count, float h_max,
+                                   std::uint8_t* __restrict__ opened) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const std::uint32_t s = q[i].sample;
+  if (h[s] >= h_max && h_after_change(h[s], -1.0f * delta_h[i], count[s] - 1) < h_max) opened[s] = 1;
+}
+
 __global__ void scatter_values_kernel(const std::uint32_t* __restrict__ dirty, std::uint32_t n,
                                       const float* __restrict__ values, float* __restrict__ h) {
   const std::uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
@@ -280,6 +290,13 @@ void launch_find_rays_of_views(DeviceLists lists, const std::uint8_t* removed, s
   find_rays_of_views_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, removed, num_views, out,
                                                                                    capacity, counter);
   check_launch("find_rays_of_views_kernel");
+}
+
+void launch_mark_opened(const RayGainQuery* rays, const float* delta_h, std::uint32_t n, const float* h,
+                        const std::uint32_t* count, float h_max, std::uint8_t* opened, cudaStream_t stream) {
+  if (!n) return;
+  mark_opened_kernel<<<blocks_for(n), kThreads, 0, stream>>>(rays, delta_h, n, h, count, h_max, opened);
+  check_launch("mark_opened_kernel");
 }
 
 void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const float* values, float* h,

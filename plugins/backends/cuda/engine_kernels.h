@@ -55,6 +55,10 @@ void launch_apply_ray_changes(const RayGainQuery* queries, const float* delta_h,
 /// rays (those whose h is recomputed from the list).
 void launch_collect_touched(DeviceLists lists, std::uint32_t* touched, std::uint32_t min_changes, std::uint32_t* dirty,
                             std::uint32_t* dirty_count, cudaStream_t stream);
+/// opened[s] = 1 for each (s, ray) of a view whose removal (pair terms delta_h) would take a
+/// saturated sample below h_max.
+void launch_mark_opened(const RayGainQuery* rays, const float* delta_h, std::uint32_t n, const float* h,
+                        const std::uint32_t* count, float h_max, std::uint8_t* opened, cudaStream_t stream);
 /// h[dirty[k]] = values[k].
 void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const float* values, float* h,
                            cudaStream_t stream);

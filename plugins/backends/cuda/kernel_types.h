@@ -19,6 +19,9 @@ struct VisibilityRules {
   const float* h = nullptr;          ///< per-sample h (internal order), for `only_open` candidates
   float h_max = 3.0f;
   ObservationListsView lists{};      ///< the observation lists (device), for moving views
+  /// Per sample: 1 if it is saturated but would be open without one of the call's moving views
+  /// (only those samples of a moving view need its list scanned); null when there are none.
+  const std::uint8_t* opened_by_moving = nullptr;
 };
 
 /// View id of the rays of a candidate that is not (yet) a view: pairs with every ray of a list.

@@ -28,8 +28,9 @@ __device__ __forceinline__ bool sample_passes_filter(std::uint32_t s, const floa
                                                      const DeviceCandidate& c, const VisibilityRules& rules,
                                                      float& dist) {
   if (c.only_open && !(__ldg(rules.h + s) < rules.h_max) &&
-      !(c.moving_view != kCandidateViewId && find_view_ray(rules.lists, s, c.moving_view) >= 0)) {
-    return false;  // saturated, and stays so: the moving view (if any) does not see it
+      !(c.moving_view != kCandidateViewId && rules.opened_by_moving && rules.opened_by_moving[s] &&
+        find_view_ray(rules.lists, s, c.moving_view) >= 0)) {
+    return false;  // saturated, and stays so without the moving view (if any)
   }
   const float vx = __fsub_rn(p.x, c.position[0]), vy = __fsub_rn(p.y, c.position[1]),
               vz = __fsub_rn(p.z, c.position[2]);
