@@ -101,10 +101,10 @@ TEST(ViewScheduler, RelaxedSetsAreSpacedByTheirDistanceNotByTwiceDmax) {
   const auto [exact_set, exact_details] = run(Independence::Auto, 0.0);
   EXPECT_EQ(exact_details["independence"], "exact");
   // 3 x 3 views 50 m apart, d_max 30 m: exact sets need > 60 m plus the simplex reaches, relaxed
-  // sets (spacing d_max) may hold all nine views.
+  // sets (spacing d_max / 2) may hold all nine views.
   const auto [relaxed_set, relaxed_details] = run(Independence::Relaxed, 0.0);
   EXPECT_EQ(relaxed_details["independence"], "relaxed");
-  EXPECT_DOUBLE_EQ(relaxed_details["relaxed_spacing_m"].get<double>(), 30.0);
+  EXPECT_DOUBLE_EQ(relaxed_details["relaxed_spacing_m"].get<double>(), 15.0);
   EXPECT_GT(relaxed_set, 2.0 * exact_set);
   // A spacing larger than the whole grid leaves one view per set.
   const auto [single_set, single_details] = run(Independence::Relaxed, 500.0);

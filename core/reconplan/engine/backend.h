@@ -90,6 +90,13 @@ nlohmann::json to_json(const EngineFigures& figures);
 EngineFigures compute_figures(std::span<const float> h, std::span<const std::uint32_t> counts,
                               const ObjectiveParams& params);
 
+/// The few figures an optimizer reports while it runs (progress lines, the objective history).
+struct ProgressFigures {
+  double objective = 0.0;
+  std::size_t num_unseen = 0;
+  double fraction_h_ge_hmax = 0.0;
+};
+
 /// A ray for closest-hit queries (rendering, tests).
 struct Ray {
   Vec3f origin;
@@ -141,6 +148,10 @@ class Backend {
 
   virtual double objective() const = 0;
   virtual EngineFigures figures() const = 0;
+  /// The progress figures, kept up to date by the backend so that asking costs nothing (figures()
+  /// copies and sorts every sample's h: tens of milliseconds, on a GPU backend more than a round).
+  /// The default derives them from figures().
+  virtual ProgressFigures progress() const;
   /// h(s) per sample (0 for unseen samples).
   virtual std::vector<float> sample_values() const = 0;
   /// Number of active views observing each sample.

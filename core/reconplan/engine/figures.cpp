@@ -47,6 +47,11 @@ EngineFigures compute_figures(std::span<const float> h, std::span<const std::uin
   return f;
 }
 
+ProgressFigures Backend::progress() const {
+  const EngineFigures f = figures();
+  return {f.objective, f.num_unseen, f.fraction_h_ge_hmax};
+}
+
 nlohmann::json to_json(const EngineFigures& f) {
   nlohmann::json j;
   j["objective"] = f.objective;

@@ -33,7 +33,7 @@ class ScopedTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
-std::string format_status(const EngineFigures& f, double views_per_s, std::size_t set_size, std::size_t views) {
+std::string format_status(const ProgressFigures& f, double views_per_s, std::size_t set_size, std::size_t views) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "O=%.1f |U|=%zu h>=h_max=%.1f%% views=%zu set=%zu %.2f views/s", f.objective,
                 f.num_unseen, 100.0 * f.fraction_h_ge_hmax, views, set_size, views_per_s);
@@ -163,7 +163,7 @@ double ViewScheduler::relaxed_spacing() const {
   const bool relaxed = options_.independence == Independence::Relaxed ||
                        (options_.independence == Independence::Auto && problem_.backend->prefers_wide_batches());
   if (!relaxed) return -1.0;
-  return options_.relaxed_spacing_m > 0.0 ? options_.relaxed_spacing_m : problem_.max_view_distance_m;
+  return options_.relaxed_spacing_m > 0.0 ? options_.relaxed_spacing_m : 0.5 * problem_.max_view_distance_m;
 }
 
 double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round) {
@@ -428,13 +428,13 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   OptimizationResult result;
-  EngineFigures figures = backend.figures();
-  result.details["initial"] = to_json(figures);
+  result.details["initial"] = to_json(backend.figures());
+  ProgressFigures figures = backend.progress();
   result.details["strategy"] = strategy_->name();
   times_ = Times{};
   auto record = [&](std::uint64_t iteration) {
     ScopedTimer timer(times_.record);
-    figures = backend.figures();
+    figures = backend.progress();
     result.history.push_back(IterationRecord{iteration, elapsed(), figures.objective, figures.num_unseen,
                                              figures.fraction_h_ge_hmax});
   };
@@ -510,7 +510,7 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
   result.iterations = iteration;
   result.candidate_evaluations = evaluations_;
   result.termination_reason = reason;
-  result.details["final"] = to_json(figures);
+  result.details["final"] = to_json(backend.figures());
   result.details["rounds"] = round;
   result.details["mean_set_size"] = round > 0 ? static_cast<double>(set_size_sum) / round : 0.0;
   result.details["wall_time_s"] = elapsed();

@@ -8,9 +8,9 @@
 //      view joins the set if it is far enough from every view already in it. `exact`
 //      independence: farther than 2·d_max plus both views' search reaches (their candidates then
 //      see disjoint samples, so optimizing them together equals optimizing them one after the
-//      other); `relaxed` independence: at least `relaxed_spacing_m` apart (default d_max, as the
-//      original research code), so that many more views share a round and a GPU gets wide
-//      batches; two views of a set may then see samples in common, and their moves, each judged
+//      other); `relaxed` independence: at least `relaxed_spacing_m` apart (default d_max / 2; the
+//      original research code uses d_max), so that many more views share a round and a GPU gets
+//      wide batches; two views of a set may then see samples in common, and their moves, each judged
 //      with all other views in place, are made together (a Jacobi step; the next round
 //      re-evaluates every vertex against the state the round left). `auto`: relaxed where the
 //      backend prefers wide batches (cuda), exact elsewhere;
@@ -55,7 +55,7 @@ struct ViewSchedulerOptions {
   double boundary_penalty = 0.5;        ///< share of a candidate's gain lost at clearance 0
   std::uint64_t max_views_per_set = 0;  ///< 0 = as many as are independent
   Independence independence = Independence::Auto;
-  double relaxed_spacing_m = 0.0;       ///< least distance within a relaxed set; 0 = d_max
+  double relaxed_spacing_m = 0.0;       ///< least distance within a relaxed set; 0 = d_max / 2
   double progress_interval_s = 5.0;     ///< progress line interval (non-terminal)
   // View count adaptation (§6.6).
   bool adapt_view_count = false;

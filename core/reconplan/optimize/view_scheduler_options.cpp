@@ -14,7 +14,7 @@ void ViewSchedulerOptions::check() const {
   if (!std::isfinite(max_time_s) || max_time_s < 0) fail("max_time_s", "must be >= 0 (0 = no limit)");
   if (convergence_window == 0) fail("convergence_window", "must be >= 1");
   if (!std::isfinite(convergence_threshold) || convergence_threshold < 0) fail("convergence_threshold", "must be >= 0");
-  if (!std::isfinite(relaxed_spacing_m) || relaxed_spacing_m < 0) fail("relaxed_spacing_m", "must be >= 0 (0 = d_max)");
+  if (!std::isfinite(relaxed_spacing_m) || relaxed_spacing_m < 0) fail("relaxed_spacing_m", "must be >= 0 (0 = d_max / 2)");
   if (!std::isfinite(boundary_margin_m) || boundary_margin_m < 0) fail("boundary_margin_m", "must be >= 0");
   if (!(boundary_penalty >= 0 && boundary_penalty <= 1)) fail("boundary_penalty", "must lie in [0, 1]");
   if (!(target_fraction > 0 && target_fraction <= 1)) fail("target_fraction", "must lie in (0, 1]");
@@ -37,7 +37,7 @@ void add_view_scheduler_parameters(ParameterSchema& s) {
       .describe("views optimized together: exact (disjoint candidate samples), relaxed (at least "
                 "relaxed_spacing_m apart: wide GPU batches), auto (relaxed on backends that prefer wide batches)");
   s.real("relaxed_spacing_m", 0.0).min(0).with_unit("m")
-      .describe("least distance between views of a relaxed set; 0 = the heuristic's d_max");
+      .describe("least distance between views of a relaxed set; 0 = half the heuristic's d_max");
   s.boolean("adapt_view_count", false)
       .describe("remove negligible views and add views where samples stay below h_max (§6.6)");
   s.real("target_fraction", 0.95).range(0, 1)

@@ -328,7 +328,10 @@ void CpuBackend::apply_h_changes(std::span<const std::uint32_t> samples, std::sp
     const bool was_open = h_[s] < h_max;
     h_[s] = h_after_change(h_[s], sign * delta_h[k], store_.count(s));
     const bool open = h_[s] < h_max;
-    if (was_open != open) open ? ++open_in_cell_[cell_of_[s]] : --open_in_cell_[cell_of_[s]];
+    if (was_open != open) {
+      open ? ++open_in_cell_[cell_of_[s]] : --open_in_cell_[cell_of_[s]];
+      open ? ++num_open_ : --num_open_;
+    }
     delta += sample_cost(h_[s], store_.count(s), objective_params_) - old_cost[k];
   }
   objective_ += delta;
@@ -359,11 +362,12 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   }
   objective_ = 0.0;
   num_unseen_ = 0;
+  num_open_ = 0;
   open_in_cell_.assign(grid_->num_cells(), 0);
   for (std::uint32_t s = 0; s < n; ++s) {
     objective_ += sample_cost(h_[s], store_.count(s), objective_params_);
     num_unseen_ += store_.count(s) == 0;
-    if (h_[s] < objective_params_.h_max) ++open_in_cell_[cell_of_[s]];
+    if (h_[s] < objective_params_.h_max) ++open_in_cell_[cell_of_[s]], ++num_open_;
   }
   moving_cache_.clear();
   build_ns_ += now_ns() - t0;
@@ -563,6 +567,12 @@ double CpuBackend::removal_delta(std::uint32_t id) {
     }
   });
   return delta;
+}
+
+ProgressFigures CpuBackend::progress() const {
+  require_setup("progress");
+  const std::size_t n = px_.size();
+  return {objective_, num_unseen_, n ? static_cast<double>(n - num_open_) / static_cast<double>(n) : 0.0};
 }
 
 EngineFigures CpuBackend::figures() const {

@@ -49,6 +49,7 @@ class CpuBackend final : public Backend {
 
   double objective() const override { return objective_; }
   EngineFigures figures() const override;
+  ProgressFigures progress() const override;
   std::vector<float> sample_values() const override;
   std::vector<std::uint32_t> observation_counts() const override;
   std::vector<std::uint32_t> visible_samples(const ViewPose& pose) override;
@@ -146,6 +147,7 @@ class CpuBackend final : public Backend {
   std::vector<ViewRecord> views_;
   double objective_ = 0.0;
   std::size_t num_unseen_ = 0;
+  std::size_t num_open_ = 0;  ///< samples with h < h_max (Σ open_in_cell_)
 
   // statistics
   mutable std::atomic<std::uint64_t> rays_cast_{0};

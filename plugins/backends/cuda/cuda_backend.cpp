@@ -110,6 +110,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery>, std::span
 double CudaBackend::removal_delta(std::uint32_t) { require_setup("removal_delta"); return 0.0; }
 double CudaBackend::objective() const { require_setup("objective"); return 0.0; }
 EngineFigures CudaBackend::figures() const { require_setup("figures"); return {}; }
+ProgressFigures CudaBackend::progress() const { require_setup("progress"); return {}; }
 std::vector<float> CudaBackend::sample_values() const { require_setup("sample_values"); return {}; }
 std::vector<std::uint32_t> CudaBackend::observation_counts() const { require_setup("observation_counts"); return {}; }
 std::vector<std::uint32_t> CudaBackend::visible_samples(const ViewPose&) { require_setup("visible_samples"); return {}; }
@@ -172,7 +173,7 @@ struct DeviceState {
   DeviceBuffer<std::uint32_t> hits;
 
   double objective = 0.0;
-  std::size_t num_unseen = 0;
+  std::size_t num_unseen = 0, num_saturated = 0;
 
   // statistics
   std::uint64_t candidates_evaluated = 0, candidate_ns = 0, activations = 0, deactivations = 0, update_ns = 0,
@@ -389,7 +390,12 @@ void CudaBackend::refresh() {
                    d.stream);
   long long sum = 0;
   check_cuda(cudaMemcpyAsync(&sum, d.sum.data(), sizeof sum, cudaMemcpyDeviceToHost, d.stream), "reading O");
-  d.num_unseen = d.read_counter(0, "computing the objective");
+  std::uint32_t tallies[2] = {0, 0};  // unseen, at h_max
+  check_cuda(cudaMemcpyAsync(tallies, d.counters.data(), sizeof tallies, cudaMemcpyDeviceToHost, d.stream),
+             "reading O");
+  d.sync("computing the objective");
+  d.num_unseen = tallies[0];
+  d.num_saturated = tallies[1];
   d.objective = static_cast<double>(sum) / kFixedPointScale;
   ++d.state_version;
 }
@@ -412,7 +418,9 @@ void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
                 d.clear_counters();
                 launch_reserve_slots(g.queries, g.num_queries, d.lists(), d.slots.data(), d.counters.data(),
                                      d.stream);
-                if (d.read_counter(0, "reserving list slots")) d.relocate(2);
+                // Room for a few more rays per list: moves refill the lists they leave, so a list
+                // that overflowed once is likely to again.
+                if (d.read_counter(0, "reserving list slots")) d.relocate(4);
                 launch_write_rays(g.queries, g.num_queries, d.lists(), d.slots.data(), d.touched.data(), d.stream);
                 launch_apply_ray_changes(g.queries, d.gains.data(), g.num_queries, 1.0f, d.touched.data(),
                                          d.count.data(), d.h.data(), d.stream);
@@ -642,6 +650,13 @@ double CudaBackend::removal_delta(std::uint32_t id) {
 double CudaBackend::objective() const {
   require_setup("objective");
   return device_->objective;
+}
+
+ProgressFigures CudaBackend::progress() const {
+  require_setup("progress");
+  const DeviceState& d = *device_;
+  const double n = d.scene->num_samples();
+  return {d.objective, d.num_unseen, n > 0 ? static_cast<double>(d.num_saturated) / n : 0.0};
 }
 
 EngineFigures CudaBackend::figures() const {

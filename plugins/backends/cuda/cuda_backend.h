@@ -45,6 +45,7 @@ class CudaBackend final : public Backend {
 
   double objective() const override;
   EngineFigures figures() const override;
+  ProgressFigures progress() const override;
   std::vector<float> sample_values() const override;
   std::vector<std::uint32_t> observation_counts() const override;
   std::vector<std::uint32_t> visible_samples(const ViewPose& pose) override;

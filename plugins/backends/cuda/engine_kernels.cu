@@ -144,16 +144,18 @@ __global__ void scatter_values_kernel(const std::uint32_t* __restrict__ dirty, s
 }
 
 __global__ void objective_kernel(const float* __restrict__ h, const std::uint32_t* __restrict__ count,
-                                 std::uint32_t n, ObjectiveParams params, long long* sum, std::uint32_t* unseen) {
+                                 std::uint32_t n, ObjectiveParams params, long long* sum, std::uint32_t* tallies) {
   const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   long long v = 0;
-  bool empty = false;
+  bool empty = false, saturated = false;
   if (s < n) {
     v = to_fixed(sample_cost(h[s], count[s], params));
     empty = count[s] == 0;
+    saturated = h[s] >= params.h_max;
   }
-  const unsigned mask = __ballot_sync(kFullMask, empty);
-  if ((threadIdx.x & 31) == 0 && mask) atomicAdd(unseen, static_cast<std::uint32_t>(__popc(mask)));
+  const unsigned mask = __ballot_sync(kFullMask, empty), full = __ballot_sync(kFullMask, saturated);
+  if ((threadIdx.x & 31) == 0 && mask) atomicAdd(tallies, static_cast<std::uint32_t>(__popc(mask)));
+  if ((threadIdx.x & 31) == 0 && full) atomicAdd(tallies + 1, static_cast<std::uint32_t>(__popc(full)));
   block_add(v, sum);
 }
 
@@ -307,9 +309,9 @@ void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const fl
 }
 
 void launch_objective(const float* h, const std::uint32_t* count, std::uint32_t n, ObjectiveParams params,
-                      long long* sum, std::uint32_t* unseen, cudaStream_t stream) {
+                      long long* sum, std::uint32_t* tallies, cudaStream_t stream) {
   if (!n) return;
-  objective_kernel<<<blocks_for(n), kThreads, 0, stream>>>(h, count, n, params, sum, unseen);
+  objective_kernel<<<blocks_for(n), kThreads, 0, stream>>>(h, count, n, params, sum, tallies);
   check_launch("objective_kernel");
 }
 

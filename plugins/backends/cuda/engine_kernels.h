@@ -62,9 +62,10 @@ void launch_mark_opened(const RayGainQuery* rays, const float* delta_h, std::uin
 /// h[dirty[k]] = values[k].
 void launch_scatter_values(const std::uint32_t* dirty, std::uint32_t n, const float* values, float* h,
                            cudaStream_t stream);
-/// *sum += Σ fixed(sample_cost(h, count)) and *unseen += number of samples with count 0.
+/// *sum += Σ fixed(sample_cost(h, count)); tallies[0] += samples with count 0, tallies[1] +=
+/// samples with h >= h_max.
 void launch_objective(const float* h, const std::uint32_t* count, std::uint32_t n, ObjectiveParams params,
-                      long long* sum, std::uint32_t* unseen, cudaStream_t stream);
+                      long long* sum, std::uint32_t* tallies, cudaStream_t stream);
 
 // --- candidates ------------------------------------------------------------------------------------
 /// counts[candidate[q] - first] += 1.

@@ -11,6 +11,7 @@
 #              time per stage and the backend's counters (device memory peak) in summary.json
 #   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
 #   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
+#   plan-converge paper-goth1 on cuda to convergence (<= 60 s): no speculation, 15 m spacing, exact sets
 #   plan-matrix 25-s paper-goth1 plans on cuda: exact vs relaxed independence, speculation on/off
 #              (where the optimize stage's time goes: scheduler activities and device syncs)
 #   nsys       a 15-s relaxed plan under Nsight Systems, kernel and API summaries (if nsys exists)
@@ -21,20 +22,22 @@ shift 2
 export PATH="$bundle/bin:$PATH"
 configs="$bundle/share/reconplan/configs"
 mkdir -p "$out"
-run() {  # run NAME TIMEOUT_S CMD...: output to $out/NAME.log, status and wall time to run.log
+# Few files come back from a device call: logs stay in /tmp (their tails are printed), and what
+# is kept goes to $out/run.log, $out/summaries.txt and the tests' log.
+logs=/tmp/device_run_logs
+mkdir -p "$logs"
+run() {  # run NAME TIMEOUT_S CMD...: output to $logs/NAME.log, status and wall time to run.log
   local name=$1 limit=$2
   shift 2
   local t0=$(date +%s.%N)
-  timeout "$limit" "$@" >"$out/$name.log" 2>&1
+  timeout "$limit" "$@" >"$logs/$name.log" 2>&1
   local rc=$?
   printf '%-12s rc=%-3s %7.1f s  %s\n' "$name" "$rc" "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')" "$*" | tee -a "$out/run.log"
-  tail -n 4 "$out/$name.log"
+  [ "$rc" = 0 ] || tail -n 8 "$logs/$name.log"
 }
 { nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader; echo "cpus: $(nproc)"; } |
   tee -a "$out/run.log"
 summarize() {  # summarize NAME: the optimize stage of /tmp/NAME/summary.json
-  cp "/tmp/$1/summary.json" "$out/$1_summary.json" 2>/dev/null
-  cp "/tmp/$1/objective.csv" "$out/$1_objective.csv" 2>/dev/null
   if command -v python3 >/dev/null; then
     python3 "$bundle/summarize_plan.py" "/tmp/$1/summary.json" "$1" | tee -a "$out/summaries.txt"
   fi
@@ -50,7 +53,9 @@ for step in "$@"; do
   case "$step" in
     tests)
       run tests 240 "$bundle/bin/test_backend_cuda" --gtest_color=no
-      grep -B2 -A14 -E "Failure|^O: |^candidates: " "$out/tests.log" | head -150 ;;
+      cp "$logs/tests.log" "$out/tests.log"
+      grep -E "^\[  (PASSED|FAILED|SKIPPED) |^O: |^candidates: " "$logs/tests.log"
+      grep -B2 -A12 "Failure" "$logs/tests.log" | grep -v "^\[20" | head -120 ;;
     rays) run rays 240 reconplan_cuda_ray_bench --triangles 1000000 --reps 5 ;;
     engine)
       run engine_cuda 240 reconplan bench-engine --scene goth1-dense --backend cuda --batch 512 --moves 20 \
@@ -58,12 +63,19 @@ for step in "$@"; do
       run engine_cpu 300 reconplan bench-engine --scene goth1-dense --backend cpu --batch 512 --moves 4 \
         --repetitions 1 -o "$out/engine_cpu.json" ;;
     plan-cuda)
-      nvidia-smi --query-gpu=timestamp,utilization.gpu,memory.used --format=csv,noheader -lms 500 >"$out/gpu_util.csv" &
+      nvidia-smi --query-gpu=timestamp,utilization.gpu,memory.used --format=csv,noheader -lms 200 >"$logs/gpu_util.csv" &
       smi=$!
       plan plan_cuda 240
-      kill "$smi" 2>/dev/null ;;
+      kill "$smi" 2>/dev/null
+      awk -F', ' '{ gsub(/ %/, "", $2); gsub(/ MiB/, "", $3); if ($2 + 0 > 0) { n++; u += $2 }; if ($3 + 0 > m) m = $3 + 0 }
+        END { printf "  GPU utilisation while busy: mean %.0f %% over %d samples (0.2 s); memory used peak %d MiB\n", n ? u / n : 0, n, m }' \
+        "$logs/gpu_util.csv" | tee -a "$out/summaries.txt" ;;
     plan-nospec)
       plan plan_nospec 30 --set optimizer.speculative_trials=off ;;
+    plan-converge)  # to convergence (at most 60 s each): the settings around the default
+      plan conv_nospec 60 --set optimizer.speculative_trials=off
+      plan conv_spacing15 60 --set optimizer.relaxed_spacing_m=15
+      plan conv_exact 60 --set optimizer.independence=exact ;;
     plan-matrix)
       plan exact_spec 25 --set optimizer.independence=exact --set optimizer.speculative_trials=on
       plan relaxed_spec 25 --set optimizer.independence=relaxed --set optimizer.speculative_trials=on

@@ -257,8 +257,16 @@ TEST(CudaParity, SameCandidateEvaluationsAndOrientations) {
   e->cuda->evaluate_candidates(q, rg);
   const Icosphere sphere(e->options.histogram_subdivisions);
   const double bin = 2.0 * sphere.max_bin_radius_rad();
-  std::size_t same_orientation = 0;
+  std::size_t same_orientation = 0, without_gain = 0;
   for (std::size_t k = 0; k < q.size(); ++k) {
+    // A candidate that gains (next to) nothing has no orientation to agree on: which near-empty
+    // direction wins depends on a few samples at h_max's edge. Its ΔO must still agree.
+    const double tie = 10.0 * (2 + rc[k].visible_samples / 500);
+    if (q[k].search_orientation && std::abs(rc[k].delta_objective) <= tie) {
+      ++without_gain;
+      EXPECT_LE(std::abs(rc[k].delta_objective - rg[k].delta_objective), tie) << "candidate " << k;
+      continue;
+    }
     const double angle = std::acos(std::clamp(rc[k].pose.forward().dot(rg[k].pose.forward()), -1.0, 1.0));
     EXPECT_LE(angle, bin + 1e-9) << "candidate " << k << ": cpu yaw/pitch " << rc[k].pose.yaw_deg << "/"
                                  << rc[k].pose.pitch_deg << ", cuda " << rg[k].pose.yaw_deg << "/"
@@ -276,9 +284,10 @@ TEST(CudaParity, SameCandidateEvaluationsAndOrientations) {
       EXPECT_LE(rg[k].delta_objective, rc[k].delta_objective + 0.05 * std::abs(rc[k].delta_objective) + 1.0);
     }
   }
-  std::printf("candidates: %zu, identical orientation for %zu, all within one histogram bin (%.1f deg)\n", q.size(),
-              same_orientation, bin * 180.0 / std::numbers::pi);
-  EXPECT_GE(same_orientation, q.size() * 3 / 4);
+  std::printf("candidates: %zu, %zu without gain, identical orientation for %zu (one histogram bin: %.1f deg)\n",
+              q.size(), without_gain, same_orientation, bin * 180.0 / std::numbers::pi);
+  EXPECT_LE(without_gain, q.size() / 4);
+  EXPECT_GE(same_orientation, (q.size() - without_gain) * 3 / 4);
 }
 
 TEST(CudaParity, IncrementalUpdatesMatchARebuildAndTheirPredictions) {
