@@ -7,7 +7,7 @@
 #   rays       reconplan_cuda_ray_bench: brute-force check, then rays/s on a ~1M-triangle city
 #   engine     reconplan bench-engine on goth1-dense (~1M triangles) for cuda and for cpu
 #   plan-cuda  reconplan plan -c configs/paper-goth1.yaml (the paper's goth1 setting) on the cuda
-#              backend until converged (at most 240 s), sampling GPU utilisation every 0.5 s;
+#              backend until converged (at most 60 s), sampling GPU utilisation every 0.2 s;
 #              time per stage and the backend's counters (device memory peak) in summary.json
 #   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
 #   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
@@ -65,7 +65,7 @@ for step in "$@"; do
     plan-cuda)
       nvidia-smi --query-gpu=timestamp,utilization.gpu,memory.used --format=csv,noheader -lms 200 >"$logs/gpu_util.csv" &
       smi=$!
-      plan plan_cuda 240
+      plan plan_cuda 60
       kill "$smi" 2>/dev/null
       awk -F', ' '{ gsub(/ %/, "", $2); gsub(/ MiB/, "", $3); if ($2 + 0 > 0) { n++; u += $2 }; if ($3 + 0 > m) m = $3 + 0 }
         END { printf "  GPU utilisation while busy: mean %.0f %% over %d samples (0.2 s); memory used peak %d MiB\n", n ? u / n : 0, n, m }' \
