@@ -22,6 +22,10 @@
 // | boundary_margin_m      | real | 2.5     | candidates closer to the airspace boundary are penalised|
 // | boundary_penalty       | real | 0.5     | share of a candidate's gain lost at the boundary        |
 // | max_views_per_set      | int  | 0       | cap on views optimized together; 0 = all independent    |
+// | independence           | text | auto    | which views share a round: exact (disjoint candidate    |
+// |                        |      |         | samples), relaxed (≥ relaxed_spacing_m apart, judged in |
+// |                        |      |         | place: wide GPU batches), auto (relaxed on cuda)        |
+// | relaxed_spacing_m      | real | 0       | least distance in a relaxed set; 0 = d_max / 2          |
 // | adapt_view_count       | bool | false   | remove negligible / add needed views (§6.6)             |
 // | target_fraction        | real | 0.95    | adaptation target: fraction of samples with h ≥ h_max   |
 // | max_views              | int  | 0       | view budget of the adaptation; 0 = 2 × initial count    |
