@@ -33,6 +33,17 @@ class ScopedTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// Runs a backend call inside the strategy's timed scope, charging its time to `sink` instead.
+template <class Call>
+void charge_backend_call(double& sink, double& strategy, Call&& call) {
+  const double before = sink;
+  {
+    ScopedTimer timer(sink);
+    call();
+  }
+  strategy -= sink - before;
+}
+
 std::string format_status(const ProgressFigures& f, double views_per_s, std::size_t set_size, std::size_t views) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "O=%.1f |U|=%zu h>=h_max=%.1f%% views=%zu set=%zu %.2f views/s", f.objective,
@@ -239,12 +250,8 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     if (!first_phase && !any_asked) break;
     results.assign(queries.size(), CandidateResult{});
     if (!queries.empty()) {
-      const double before = times_.evaluate;
-      {
-        ScopedTimer timer(times_.evaluate);
-        backend.evaluate_candidates(queries, results);  // ONE batched call per phase
-      }
-      times_.search -= times_.evaluate - before;
+      charge_backend_call(times_.evaluate, times_.search,
+                          [&] { backend.evaluate_candidates(queries, results); });  // ONE batched call per phase
       evaluations_ += queries.size();
     }
     if (first_phase) {
@@ -288,16 +295,9 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     }
   }
   if (!record.moved.empty()) {  // only views that move change the state
-    const double before = times_.deactivate + times_.activate;
-    {
-      ScopedTimer timer(times_.deactivate);
-      backend.deactivate_views(record.moved);
-    }
-    {
-      ScopedTimer timer(times_.activate);
-      backend.activate_views(record.moved, record.new_poses);
-    }
-    times_.search -= times_.deactivate + times_.activate - before;
+    charge_backend_call(times_.deactivate, times_.search, [&] { backend.deactivate_views(record.moved); });
+    charge_backend_call(times_.activate, times_.search,
+                        [&] { backend.activate_views(record.moved, record.new_poses); });
   }
   const double objective_after = backend.objective();
   if (record_rounds_) {

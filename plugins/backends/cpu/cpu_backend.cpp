@@ -554,12 +554,9 @@ double CpuBackend::removal_delta(std::uint32_t id) {
   if (!view.active) throw Error("cpu backend: removal_delta: view " + std::to_string(id) + " is not active");
   double delta = 0.0;
   arena_->execute([&] {
-    const std::vector<ObservationRay> rays = observation_rays(view.pose.position, view.samples, id);
-    std::vector<RayGainQuery> queries(rays.size());
-    for (std::size_t k = 0; k < rays.size(); ++k) queries[k] = {view.samples[k], rays[k]};
-    std::vector<float> dh(rays.size());
-    scene_.heuristic->ray_gains(store_.view(), queries, dh);  // skips the view's own ray
-    for (std::size_t k = 0; k < rays.size(); ++k) {
+    // The view's pair terms (ray_gains skips the view's own ray in each list).
+    const std::vector<float> dh = h_changes(view.samples, observation_rays(view.pose.position, view.samples, id));
+    for (std::size_t k = 0; k < dh.size(); ++k) {
       const std::uint32_t s = view.samples[k];
       const unsigned n = store_.count(s);
       const float h_after = std::max(0.0f, h_[s] - dh[k]);
