@@ -132,6 +132,13 @@ class Backend {
   virtual void deactivate_views(std::span<const std::uint32_t> ids) = 0;
   /// Sets the poses and adds their rays (views must be inactive).
   virtual void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) = 0;
+  /// Moves active views to new poses: the same state as deactivate_views(ids) followed by
+  /// activate_views(ids, poses). A backend may do it in one update (a GPU backend saves a
+  /// refresh of h and O and its synchronisations).
+  virtual void move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
+    deactivate_views(ids);
+    activate_views(ids, poses);
+  }
 
   // --- queries against the current state --------------------------------------------------------
   /// For each candidate: the best orientation (spherical histogram search within the gimbal

@@ -2,11 +2,13 @@
 // The argument checks every backend makes before deactivate_views / activate_views /
 // evaluate_candidates do any work, written once so that all backends reject the same calls with
 // the same messages.
+#include <algorithm>
 #include <cstddef>
 #include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "reconplan/engine/backend.h"
 #include "reconplan/util/error.h"
@@ -14,7 +16,7 @@
 namespace reconplan {
 
 /// Throws Error "<backend> backend: <what>: ..." if an id does not exist or a view is not in the
-/// state the call needs (active for deactivation, inactive for activation).
+/// state the call needs (active for deactivation, inactive for activation), or is named twice.
 template <class IsActive>
 void check_view_transition(const char* backend, const char* what, std::span<const std::uint32_t> ids,
                            std::size_t num_views, bool must_be_active, IsActive&& is_active) {
@@ -27,12 +29,16 @@ void check_view_transition(const char* backend, const char* what, std::span<cons
       throw Error(prefix + "view " + std::to_string(id) + (must_be_active ? " is not active" : " is already active"));
     }
   }
+  std::vector<std::uint32_t> sorted(ids.begin(), ids.end());
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
+  if (repeated != sorted.end()) throw Error(prefix + "view " + std::to_string(*repeated) + " is named twice");
 }
 
-/// Throws Error if activate_views got a different number of poses than ids.
-inline void check_pose_count(const char* backend, std::size_t num_ids, std::size_t num_poses) {
+/// Throws Error if activate_views or move_views (`what`) got a different number of poses than ids.
+inline void check_pose_count(const char* backend, const char* what, std::size_t num_ids, std::size_t num_poses) {
   if (num_ids != num_poses) {
-    throw Error(std::string(backend) + " backend: activate_views: " + std::to_string(num_ids) + " ids but " +
+    throw Error(std::string(backend) + " backend: " + what + ": " + std::to_string(num_ids) + " ids but " +
                 std::to_string(num_poses) + " poses");
   }
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
 
 #include "reconplan/optimize/rng_streams.h"
 #include "reconplan/util/error.h"
@@ -192,6 +193,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     double best_delta = 0.0;
     double best_cost = kInf;
     bool running = true;
+    double current_clearance = 0.0;
     std::vector<Vec3d> asked;
     std::vector<CandidateCost> costs;
     std::vector<std::ptrdiff_t> query_of;  ///< index into the batch, -1 if outside the airspace
@@ -202,10 +204,23 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     slots[k].current = backend.view(set[k]);
   }
   ScopedTimer search_timer(times_.search);  // everything below but the backend calls (subtracted)
-  for (Slot& s : slots) {
+  // The views' searches are independent (own state, own random stream) and the airspace is
+  // read-only, so their host work (simplex steps, clearance of every asked point: ~2 ms a round
+  // for 30 views, as much as a GPU evaluation) runs in parallel. Strategies that drive worker
+  // threads of their own stay serial.
+  const bool parallel = !strategy_->uses_threads();
+  auto for_each_slot = [&](auto&& fn) {
+    if (!parallel) {
+      for (Slot& s : slots) fn(s);
+      return;
+    }
+    tbb::parallel_for(std::size_t{0}, slots.size(), [&](std::size_t k) { fn(slots[k]); });
+  };
+  for_each_slot([&](Slot& s) {
     auto rng = derive_stream(problem_.seed, StreamPurpose::ViewRound, s.id, round);
     views_[s.id].search->begin_round(s.current.position, rng);
-  }
+    s.current_clearance = airspace.clearance(s.current.position);
+  });
 
   std::vector<CandidateQuery> queries;
   std::vector<CandidateResult> results;
@@ -223,19 +238,23 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
         queries.push_back(q);
       }
     }
-    bool any_asked = false;
-    for (Slot& s : slots) {
+    for_each_slot([&](Slot& s) {
       s.asked.clear();
-      s.query_of.clear();
-      if (!s.running) continue;
+      if (!s.running) return;
       s.asked = views_[s.id].search->ask();
-      if (s.asked.empty()) { s.running = false; continue; }
-      any_asked = true;
+      if (s.asked.empty()) { s.running = false; return; }
       s.costs.assign(s.asked.size(), CandidateCost{});
       for (std::size_t i = 0; i < s.asked.size(); ++i) {
-        const double c = airspace.clearance(s.asked[i]);
-        s.costs[i].clearance = c;
-        if (c > 0.0 && s.asked[i].allFinite()) {
+        s.costs[i].clearance = s.asked[i].allFinite() ? airspace.clearance(s.asked[i]) : 0.0;
+      }
+    });
+    bool any_asked = false;
+    for (Slot& s : slots) {  // the batch, in slot order (the same for any thread count)
+      s.query_of.clear();
+      if (s.asked.empty()) continue;
+      any_asked = true;
+      for (std::size_t i = 0; i < s.asked.size(); ++i) {
+        if (s.costs[i].clearance > 0.0) {
           s.query_of.push_back(static_cast<std::ptrdiff_t>(queries.size()));
           CandidateQuery q;
           q.position = s.asked[i];
@@ -259,12 +278,11 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
         slots[k].current_delta = results[k].delta_objective;
         // The current pose is safe (it was accepted or lifted in); its penalty still counts so
         // that a view near the boundary is encouraged to leave it.
-        slots[k].current_cost = penalised(results[k].delta_objective,
-                                          std::max(airspace.clearance(slots[k].current.position), 1e-12));
+        slots[k].current_cost = penalised(results[k].delta_objective, std::max(slots[k].current_clearance, 1e-12));
       }
     }
-    for (Slot& s : slots) {
-      if (s.asked.empty()) continue;
+    for_each_slot([&](Slot& s) {
+      if (s.asked.empty()) return;
       for (std::size_t i = 0; i < s.asked.size(); ++i) {
         if (s.query_of[i] < 0) { s.costs[i].cost = kInf; continue; }
         const CandidateResult& r = results[static_cast<std::size_t>(s.query_of[i])];
@@ -279,7 +297,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
         }
       }
       views_[s.id].search->tell(s.costs);
-    }
+    });
   }
 
   RoundRecord record;
@@ -295,9 +313,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     }
   }
   if (!record.moved.empty()) {  // only views that move change the state
-    charge_backend_call(times_.deactivate, times_.search, [&] { backend.deactivate_views(record.moved); });
-    charge_backend_call(times_.activate, times_.search,
-                        [&] { backend.activate_views(record.moved, record.new_poses); });
+    charge_backend_call(times_.move, times_.search, [&] { backend.move_views(record.moved, record.new_poses); });
   }
   const double objective_after = backend.objective();
   if (record_rounds_) {
@@ -518,8 +534,8 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
   result.details["independence"] = relaxed_spacing() < 0.0 ? "exact" : "relaxed";
   if (relaxed_spacing() >= 0.0) result.details["relaxed_spacing_m"] = relaxed_spacing();
   result.details["time_s"] = {{"select_sets", times_.select},       {"strategy_and_airspace", times_.search},
-                              {"evaluate_candidates", times_.evaluate}, {"deactivate_views", times_.deactivate},
-                              {"activate_views", times_.activate},      {"figures", times_.record}};
+                              {"evaluate_candidates", times_.evaluate}, {"move_views", times_.move},
+                              {"figures", times_.record}};
   if (options_.adapt_view_count) {
     result.details["adaptations"] = adaptations;
     result.details["initial_view_count"] = initial_count;

@@ -21,7 +21,7 @@
 //      while all views stay active;
 //   3. each view takes the best safe candidate if it beats its current pose (raw ΔO and penalised
 //      cost), so every accepted move lowers O at the time it is accepted (under exact
-//      independence); the views that move are deactivated and activated at their new poses.
+//      independence); the views that move are moved to their new poses (Backend::move_views).
 // One iteration = one view optimized. Termination: the summed gain of the last `window`
 // iterations below `threshold`·O, max iterations, max wall time, or the external Termination.
 //
@@ -122,7 +122,7 @@ class ViewScheduler {
   std::uint64_t evaluations_ = 0;
   /// Wall time of the solve by activity (details["time_s"]): where a latency-bound run goes.
   struct Times {
-    double select = 0, search = 0, evaluate = 0, deactivate = 0, activate = 0, record = 0;
+    double select = 0, search = 0, evaluate = 0, move = 0, record = 0;
   } times_;
   bool record_rounds_ = false;
   std::vector<RoundRecord> rounds_;

@@ -438,7 +438,7 @@ void CpuBackend::deactivate_views(std::span<const std::uint32_t> ids) {
 
 void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
   require_setup("activate_views");
-  check_pose_count("cpu", ids.size(), poses.size());
+  check_pose_count("cpu", "activate_views", ids.size(), poses.size());
   check_view_transition("cpu", "activate_views", ids, views_.size(), false,
                         [&](std::uint32_t id) { return views_[id].active; });
   for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);

@@ -353,6 +353,15 @@ TEST(CpuBackend, BadCallsGiveClearErrors) {
   const std::uint32_t missing[] = {5}, first[] = {0};
   EXPECT_THROW(b.deactivate_views(missing), Error);
   EXPECT_THROW(b.activate_views(first, std::vector<ViewPose>{pose(0, 0, 20, 0, -90)}), Error);  // already active
+  const std::uint32_t twice[] = {0, 0};
+  try {
+    b.deactivate_views(twice);
+    ADD_FAILURE() << "a view named twice was accepted";
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("view 0 is named twice"), std::string::npos) << err.what();
+  }
+  EXPECT_TRUE(b.is_active(0));  // a rejected call changes nothing
+  EXPECT_THROW(b.move_views(first, std::vector<ViewPose>{}), Error);  // no pose for the view
   CandidateQuery q;
   q.position = Vec3d(std::nan(""), 0, 0);
   CandidateResult r;

@@ -106,6 +106,7 @@ void CudaBackend::set_views(std::span<const ViewPose>) { require_setup("set_view
 std::uint32_t CudaBackend::add_view(const ViewPose&) { require_setup("add_view"); return 0; }
 void CudaBackend::deactivate_views(std::span<const std::uint32_t>) { require_setup("deactivate_views"); }
 void CudaBackend::activate_views(std::span<const std::uint32_t>, std::span<const ViewPose>) { require_setup("activate_views"); }
+void CudaBackend::move_views(std::span<const std::uint32_t>, std::span<const ViewPose>) { require_setup("move_views"); }
 void CudaBackend::evaluate_candidates(std::span<const CandidateQuery>, std::span<CandidateResult>) { require_setup("evaluate_candidates"); }
 double CudaBackend::removal_delta(std::uint32_t) { require_setup("removal_delta"); return 0.0; }
 double CudaBackend::objective() const { require_setup("objective"); return 0.0; }
@@ -118,6 +119,7 @@ void CudaBackend::intersect(std::span<const Ray>, std::span<Hit>) const { requir
 nlohmann::json CudaBackend::statistics() const { return {{"available", false}}; }
 nlohmann::json CudaBackend::microbenchmark(const nlohmann::json&) { require_setup("microbenchmark"); return {}; }
 void CudaBackend::add_rays(std::span<const std::uint32_t>) {}
+void CudaBackend::remove_rays(std::span<const std::uint32_t>) {}
 void CudaBackend::refresh() {}
 
 }  // namespace reconplan::cuda
@@ -166,6 +168,7 @@ struct DeviceState {
   DeviceBuffer<long long> sum;
   DeviceBuffer<std::uint8_t> removed;
   DeviceBuffer<std::uint8_t> opened;              ///< VisibilityRules::opened_by_moving
+  DeviceBuffer<std::uint8_t> open_clusters;       ///< VisibilityRules::open_clusters
   std::vector<std::uint32_t> opened_for;          ///< the moving views `opened` was made for
   std::uint64_t opened_version = ~0ull, state_version = 0;  ///< state_version: bumped by every refresh
   DeviceBuffer<RayGainQuery> view_rays;
@@ -476,6 +479,31 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   if (ids.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   device_->profile.call_started("deactivate_views");
+  remove_rays(ids);
+  refresh();
+  device_->deactivations += ids.size();
+  device_->update_ns +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void CudaBackend::move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
+  require_setup("move_views");
+  check_pose_count("cuda", "move_views", ids.size(), poses.size());
+  check_view_transition("cuda", "move_views", ids, views_.size(), true,
+                        [&](std::uint32_t id) { return views_[id].active; });
+  if (ids.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  device_->profile.call_started("move_views");
+  remove_rays(ids);
+  for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
+  add_rays(ids);  // refreshes once for both changes
+  device_->deactivations += ids.size();
+  device_->activations += ids.size();
+  device_->update_ns +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void CudaBackend::remove_rays(std::span<const std::uint32_t> ids) {
   DeviceState& d = *device_;
   std::vector<std::uint8_t> removed(views_.size(), 0);
   for (std::uint32_t id : ids) removed[id] = 1;
@@ -487,14 +515,11 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   launch_apply_ray_changes(d.view_rays.data(), d.gains.data(), found, -1.0f, d.touched.data(), d.count.data(),
                            d.h.data(), d.stream);
   for (std::uint32_t id : ids) views_[id].active = false;
-  refresh();
-  d.deactivations += ids.size();
-  d.update_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
   require_setup("activate_views");
-  check_pose_count("cuda", ids.size(), poses.size());
+  check_pose_count("cuda", "activate_views", ids.size(), poses.size());
   check_view_transition("cuda", "activate_views", ids, views_.size(), false,
                         [&](std::uint32_t id) { return views_[id].active; });
   const auto t0 = std::chrono::steady_clock::now();
@@ -557,11 +582,15 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     d.prepare_moving_views(std::move(moving), views_.size(), *scene_.heuristic);
     rules.opened_by_moving = d.opened.data();
   }
+  d.open_clusters.reserve_discard(std::max<std::uint32_t>(d.scene->samples().num_clusters, 1), "open clusters");
+  launch_mark_open_clusters(d.scene->samples(), d.h.data(), rules.h_max, rules.opened_by_moving,
+                            d.open_clusters.data(), d.stream);
+  rules.open_clusters = d.open_clusters.data();
   d.candidates.upload_async(cands, d.stream, "candidates");
   d.requests.upload_async(requests, d.stream, "candidates");
   const unsigned long long rays_before = d.pass->rays_traced();
-  std::vector<OrientationResult> host_results(k);
-  std::vector<std::uint32_t> counts, begins;
+  // Every group writes its results in place; they are read once, after the last group.
+  d.results.reserve_discard(k, "candidate results");
   d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(k), rules, d.stream, [&](const VisibleGroup& g) {
     const std::uint32_t m = g.num_candidates;
     if (g.num_queries > 0) {
@@ -581,30 +610,24 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     d.group_count.reserve_discard(m, "candidate groups");
     d.group_count.fill_zero(d.stream, "candidate groups");
     launch_count_per_candidate(g.candidate, g.num_queries, g.first_candidate, d.group_count.data(), d.stream);
-    counts.resize(m);
-    check_cuda(cudaMemcpyAsync(counts.data(), d.group_count.data(), m * sizeof(std::uint32_t), cudaMemcpyDeviceToHost,
-                               d.stream),
-               "reading candidate sizes");
-    d.sync("grouping candidate samples");
-    begins.resize(m);
-    std::uint32_t acc = 0;
-    for (std::uint32_t i = 0; i < m; ++i) begins[i] = acc, acc += counts[i];
-    d.group_begin.upload_async(begins, d.stream, "candidate groups");
-    d.cursor.upload_async(begins, d.stream, "candidate groups");
-    d.grouped.reserve_discard(4 * std::max<std::size_t>(acc, 1), "grouped candidate samples");
-    d.grouped_scratch.reserve_discard(4 * std::max<std::size_t>(acc, 1), "grouped candidate samples");
+    d.group_begin.reserve_discard(m, "candidate groups");
+    d.cursor.reserve_discard(m, "candidate groups");
+    launch_group_offsets(d.group_count.data(), m, d.group_begin.data(), d.cursor.data(), d.stream);
+    // Every query belongs to one candidate of the group: the groups fill num_queries entries.
+    d.grouped.reserve_discard(4 * std::max<std::size_t>(g.num_queries, 1), "grouped candidate samples");
+    d.grouped_scratch.reserve_discard(4 * std::max<std::size_t>(g.num_queries, 1), "grouped candidate samples");
     launch_group_gains(g.queries, g.candidate, d.gains.data(), g.num_queries, d.h.data(), d.count.data(), d.params,
                        d.scene->samples(), d.candidates.data(), g.first_candidate, removal, d.cursor.data(),
                        d.grouped.data(), d.stream);
-    d.results.reserve_discard(m, "candidate results");
     launch_orientation_search(d.tables->view(), d.requests.data() + g.first_candidate, m, d.group_begin.data(),
-                              d.group_count.data(), d.grouped.data(), d.grouped_scratch.data(), d.results.data(),
-                              d.stream);
-    check_cuda(cudaMemcpyAsync(host_results.data() + g.first_candidate, d.results.data(),
-                               m * sizeof(OrientationResult), cudaMemcpyDeviceToHost, d.stream),
-               "reading candidate results");
-    d.sync("searching orientations");
+                              d.group_count.data(), d.grouped.data(), d.grouped_scratch.data(),
+                              d.results.data() + g.first_candidate, d.stream);
   }, any_moving);
+  std::vector<OrientationResult> host_results(k);
+  check_cuda(cudaMemcpyAsync(host_results.data(), d.results.data(), k * sizeof(OrientationResult),
+                             cudaMemcpyDeviceToHost, d.stream),
+             "reading candidate results");
+  d.sync("searching orientations");
   const OrientationGrid& grid = d.search->grid();
   for (std::size_t i = 0; i < k; ++i) {
     const OrientationResult& r = host_results[i];

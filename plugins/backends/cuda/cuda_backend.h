@@ -39,6 +39,7 @@ class CudaBackend final : public Backend {
   bool is_active(std::uint32_t id) const override;
   void deactivate_views(std::span<const std::uint32_t> ids) override;
   void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
+  void move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
 
   void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
   double removal_delta(std::uint32_t id) override;
@@ -62,6 +63,9 @@ class CudaBackend final : public Backend {
   void check_id(std::uint32_t id, const char* what) const;
   /// Traces the views' frusta and adds their rays to the lists (views become active).
   void add_rays(std::span<const std::uint32_t> ids);
+  /// Removes the views' rays from the lists, updating h incrementally (no refresh; views become
+  /// inactive).
+  void remove_rays(std::span<const std::uint32_t> ids);
   /// After lists changed: sorts touched lists, recomputes h where more than one ray changed (one
   /// changed ray updates h incrementally by its pair terms), then the objective and |U|.
   void refresh();

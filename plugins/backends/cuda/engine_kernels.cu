@@ -1,5 +1,7 @@
 #include "engine_kernels.h"
 
+#include <cub/block/block_scan.cuh>
+
 #include "cuda_check.h"
 
 namespace reconplan::cuda {
@@ -165,6 +167,27 @@ __global__ void count_per_candidate_kernel(const std::uint32_t* __restrict__ can
   if (i < n) atomicAdd(counts + (candidate[i] - first), 1u);
 }
 
+constexpr unsigned kScanThreads = 1024;
+
+/// One block: each thread scans a contiguous chunk, the block scans the chunk sums.
+__global__ void __launch_bounds__(kScanThreads) group_offsets_kernel(const std::uint32_t* __restrict__ counts,
+                                                                    std::uint32_t n, std::uint32_t* __restrict__ begin,
+                                                                    std::uint32_t* __restrict__ cursor) {
+  using BlockScan = cub::BlockScan<std::uint32_t, kScanThreads>;
+  __shared__ typename BlockScan::TempStorage temp;
+  const std::uint32_t chunk = (n + kScanThreads - 1) / kScanThreads;
+  const std::uint32_t lo = min(n, threadIdx.x * chunk), hi = min(n, lo + chunk);
+  std::uint32_t sum = 0;
+  for (std::uint32_t i = lo; i < hi; ++i) sum += counts[i];
+  std::uint32_t offset = 0;
+  BlockScan(temp).ExclusiveSum(sum, offset);
+  for (std::uint32_t i = lo; i < hi; ++i) {
+    begin[i] = offset;
+    cursor[i] = offset;
+    offset += counts[i];
+  }
+}
+
 __global__ void group_gains_kernel(const RayGainQuery* __restrict__ q, const std::uint32_t* __restrict__ candidate,
                                    const float* __restrict__ delta_h, std::uint32_t n, const float* __restrict__ h,
                                    const std::uint32_t* __restrict__ count, ObjectiveParams params,
@@ -320,6 +343,13 @@ void launch_count_per_candidate(const std::uint32_t* candidate, std::uint32_t n,
   if (!n) return;
   count_per_candidate_kernel<<<blocks_for(n), kThreads, 0, stream>>>(candidate, n, first, counts);
   check_launch("count_per_candidate_kernel");
+}
+
+void launch_group_offsets(const std::uint32_t* counts, std::uint32_t n, std::uint32_t* begin, std::uint32_t* cursor,
+                          cudaStream_t stream) {
+  if (!n) return;
+  group_offsets_kernel<<<1, kScanThreads, 0, stream>>>(counts, n, begin, cursor);
+  check_launch("group_offsets_kernel");
 }
 
 void launch_group_gains(const RayGainQuery* queries, const std::uint32_t* candidate, const float* delta_h,

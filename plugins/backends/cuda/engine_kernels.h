@@ -71,6 +71,10 @@ void launch_objective(const float* h, const std::uint32_t* count, std::uint32_t 
 /// counts[candidate[q] - first] += 1.
 void launch_count_per_candidate(const std::uint32_t* candidate, std::uint32_t n, std::uint32_t first,
                                 std::uint32_t* counts, cudaStream_t stream);
+/// begin = exclusive prefix sums of counts[0, n), and cursor = begin (group_gains' write
+/// positions): on the device, so that grouping needs no read-back of the group sizes.
+void launch_group_offsets(const std::uint32_t* counts, std::uint32_t n, std::uint32_t* begin, std::uint32_t* cursor,
+                          cudaStream_t stream);
 /// Where a candidate's moving view has a ray in the query's list: removal ray index[q] (or
 /// kCandidateViewId) and that ray's pair terms delta_h[index[q]]. Both null: no moving views.
 struct MovingRemoval {

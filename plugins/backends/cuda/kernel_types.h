@@ -22,6 +22,9 @@ struct VisibilityRules {
   /// Per sample: 1 if it is saturated but would be open without one of the call's moving views
   /// (only those samples of a moving view need its list scanned); null when there are none.
   const std::uint8_t* opened_by_moving = nullptr;
+  /// Per cluster: 0 if no sample of it can pass the `only_open` filter (all saturated, none
+  /// opened by a moving view), so that `only_open` candidates skip it whole; null: all may.
+  const std::uint8_t* open_clusters = nullptr;
 };
 
 /// View id of the rays of a candidate that is not (yet) a view: pairs with every ray of a list.

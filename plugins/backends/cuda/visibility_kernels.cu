@@ -66,7 +66,8 @@ __global__ void cull_clusters_kernel(const DeviceCandidate* __restrict__ candida
   if (cluster < samples.num_clusters) {
     const float4 lo = load_float4(samples.cluster_lo, cluster);
     const float4 hi = load_float4(samples.cluster_hi, cluster);
-    take = cluster_may_be_visible(lo, hi, c, rules);
+    take = !(c.only_open && rules.open_clusters && !rules.open_clusters[cluster]) &&
+           cluster_may_be_visible(lo, hi, c, rules);
   }
   if (!items) {  // counting pass: one atomic per warp (a warp shares its candidate)
     const unsigned mask = __ballot_sync(kFullMask, take);
@@ -75,6 +76,19 @@ __global__ void cull_clusters_kernel(const DeviceCandidate* __restrict__ candida
   }
   const std::uint32_t slot = warp_append(take, item_counter);
   if (take && slot < capacity) items[slot] = WorkItem{k, cluster};
+}
+
+__global__ void mark_open_clusters_kernel(DeviceSampleView samples, const float* __restrict__ h, float h_max,
+                                          const std::uint8_t* __restrict__ opened, std::uint8_t* __restrict__ open) {
+  const std::uint32_t cluster = blockIdx.x * blockDim.x + threadIdx.x;
+  if (cluster >= samples.num_clusters) return;
+  const std::uint32_t first = __float_as_uint(load_float4(samples.cluster_lo, cluster).w);
+  const std::uint32_t count = __float_as_uint(load_float4(samples.cluster_hi, cluster).w);
+  bool any = false;
+  for (std::uint32_t s = first; s < first + count && !any; ++s) {
+    any = __ldg(h + s) < h_max || (opened && opened[s]);
+  }
+  open[cluster] = any ? 1 : 0;
 }
 
 __global__ void __launch_bounds__(256) trace_items_kernel(const WorkItem* __restrict__ items, std::uint32_t num_items,
@@ -162,6 +176,15 @@ void launch_cull_clusters(const DeviceCandidate* candidates, std::uint32_t first
                                                                       capacity, item_counter, per_candidate);
     check_launch("cull_clusters_kernel");
   }
+}
+
+void launch_mark_open_clusters(const DeviceSampleView& samples, const float* h, float h_max,
+                               const std::uint8_t* opened, std::uint8_t* open, cudaStream_t stream) {
+  if (samples.num_clusters == 0) return;
+  constexpr std::uint32_t kThreads = 256;
+  mark_open_clusters_kernel<<<(samples.num_clusters + kThreads - 1) / kThreads, kThreads, 0, stream>>>(
+      samples, h, h_max, opened, open);
+  check_launch("mark_open_clusters_kernel");
 }
 
 void launch_trace_items(const WorkItem* items, std::uint32_t num_items, const DeviceCandidate* candidates,

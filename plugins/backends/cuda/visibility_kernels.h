@@ -22,6 +22,12 @@ void launch_cull_clusters(const DeviceCandidate* candidates, std::uint32_t first
                           std::uint32_t capacity, std::uint32_t* item_counter, std::uint32_t* per_candidate,
                           cudaStream_t stream);
 
+/// open[c] = 1 if some sample of cluster c may pass the `only_open` filter: h < h_max, or
+/// opened[s] (may be null) set by a moving view. Late in an optimization most clusters are
+/// saturated: skipping them at the cull saves their work items, not only their rays.
+void launch_mark_open_clusters(const DeviceSampleView& samples, const float* h, float h_max,
+                               const std::uint8_t* opened, std::uint8_t* open, cudaStream_t stream);
+
 /// Output of the trace kernel: one entry per visible (candidate, sample).
 struct VisibleQueries {
   RayGainQuery* queries = nullptr;       ///< sample (internal index) and its observation ray

@@ -11,7 +11,8 @@
 #              time per stage and the backend's counters (device memory peak) in summary.json
 #   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
 #   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
-#   plan-converge paper-goth1 on cuda to convergence (<= 60 s): no speculation, 15 m spacing, exact sets
+#   plan-converge paper-goth1 on cuda to convergence (<= 60 s): 15 m and 10 m spacing, no speculation
+#              (at 25 m and 15 m)
 #   plan-matrix 25-s paper-goth1 plans on cuda: exact vs relaxed independence, speculation on/off
 #              (where the optimize stage's time goes: scheduler activities and device syncs)
 #   nsys       a 15-s relaxed plan under Nsight Systems, kernel and API summaries (if nsys exists)
@@ -73,9 +74,10 @@ for step in "$@"; do
     plan-nospec)
       plan plan_nospec 30 --set optimizer.speculative_trials=off ;;
     plan-converge)  # to convergence (at most 60 s each): the settings around the default
-      plan conv_nospec 60 --set optimizer.speculative_trials=off
       plan conv_spacing15 60 --set optimizer.relaxed_spacing_m=15
-      plan conv_exact 60 --set optimizer.independence=exact ;;
+      plan conv_spacing10 60 --set optimizer.relaxed_spacing_m=10
+      plan conv_nospec 60 --set optimizer.speculative_trials=off
+      plan conv_nospec15 60 --set optimizer.speculative_trials=off --set optimizer.relaxed_spacing_m=15 ;;
     plan-matrix)
       plan exact_spec 25 --set optimizer.independence=exact --set optimizer.speculative_trials=on
       plan relaxed_spec 25 --set optimizer.independence=relaxed --set optimizer.speculative_trials=on

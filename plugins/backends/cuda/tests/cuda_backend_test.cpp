@@ -339,6 +339,40 @@ TEST(CudaParity, IncrementalUpdatesMatchARebuildAndTheirPredictions) {
   EXPECT_LT(e->cuda->objective(), incremental);
 }
 
+// move_views (one update for removal and addition) leaves the state that deactivating and then
+// activating leaves, and that a rebuild from the new poses gives.
+TEST(CudaParity, MoveViewsEqualDeactivatingThenActivating) {
+  REQUIRE_DEVICE();
+  auto e = make_engines();
+  auto views = network();
+  e->cuda->set_views(views);
+  e->cpu->set_views(views);
+  const std::vector<std::uint32_t> ids = {1, 6, 12, 17};
+  std::vector<ViewPose> poses;
+  for (std::uint32_t id : ids) {
+    ViewPose p = views[id];
+    p.position = clear_of_buildings(p.position + Vec3d(4.0, -3.0, 2.0));
+    p.yaw_deg += 30.0;
+    poses.push_back(p);
+    views[id] = p;
+  }
+  const double before = e->cuda->objective();
+  e->cuda->move_views(ids, poses);
+  e->cpu->deactivate_views(ids);
+  e->cpu->activate_views(ids, poses);
+  EXPECT_NE(e->cuda->objective(), before);
+  EXPECT_LT(relative(e->cuda->objective(), e->cpu->objective()), 1e-4);
+  EXPECT_EQ(e->cuda->observation_counts(), e->cpu->observation_counts());
+  for (std::size_t k = 0; k < ids.size(); ++k) EXPECT_EQ(e->cuda->view(ids[k]).position, poses[k].position);
+  const double moved = e->cuda->objective();
+  e->cuda->set_views(views);
+  EXPECT_LT(relative(moved, e->cuda->objective()), 1e-5);
+  // Only active views move.
+  const std::uint32_t one[] = {3};
+  e->cuda->deactivate_views(one);
+  EXPECT_THROW(e->cuda->move_views(one, {&views[3], 1}), Error);
+}
+
 // Moves judged in place (CandidateQuery::moving_view) equal the same candidates after
 // deactivating the view, on the device as on the cpu, and agree across the backends.
 TEST(CudaParity, MovingViewCandidatesEqualDeactivatingTheViewFirst) {
