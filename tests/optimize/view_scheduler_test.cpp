@@ -162,6 +162,30 @@ TEST(ViewScheduler, StopsWhenTheGainOverTheWindowIsSmall) {
   EXPECT_TRUE(result.details.contains("final"));
 }
 
+// With relaxed sets of all nine views one round exceeds a window of 5 iterations: convergence is
+// still judged over two rounds at least, and never on a window over which O rose.
+TEST(ViewScheduler, ConvergenceOfWideRoundsIsJudgedOverTwoRoundsWhereORoseNot) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    AnalyticProblem p(seed);
+    ViewSchedulerOptions o;
+    o.independence = Independence::Relaxed;
+    o.convergence_window = 5;
+    o.convergence_threshold = 1e-3;
+    o.max_iterations = 20000;
+    ViewScheduler s(o, simplex());
+    s.set_record_rounds(true);
+    s.setup(p.problem);
+    const auto result = s.solve(Termination());
+    ASSERT_EQ(result.termination_reason, "converged") << "seed " << seed;
+    const auto& rounds = s.rounds();
+    ASSERT_GE(rounds.size(), 2u);
+    EXPECT_GT(rounds.back().set.size(), o.convergence_window);  // one round is wider than the window
+    const double last_two = rounds[rounds.size() - 2].objective_before - rounds.back().objective_after;
+    EXPECT_GE(last_two, 0.0) << "seed " << seed;
+    EXPECT_LE(last_two, o.convergence_threshold * std::abs(rounds.back().objective_after)) << "seed " << seed;
+  }
+}
+
 TEST(ViewScheduler, HonoursTheExternalTermination) {
   AnalyticProblem p;
   ViewScheduler s(ViewSchedulerOptions{}, simplex());

@@ -244,6 +244,28 @@ TEST_F(Registry, ConstructorErrorsReachTheCaller) {
   }
 }
 
+// The registry (and with it the plugin library) is often destroyed while an error thrown by a
+// plugin unwinds to the handler that prints it: the error must not live in the unloaded library.
+TEST_F(Registry, ErrorsThrownByAPluginOutliveItsLibrary) {
+  std::exception_ptr caught;
+  {
+    const PluginRegistry registry = PluginRegistry::discover({kDir});
+    const ConfigNode root = parse_yaml_string("tour: {plugin: good, min_stops: 5, max_stops: 2}\n", "t.yaml");
+    try {
+      registry.create_from_config<TourSolver>(root.at("tour"), "tour");
+    } catch (...) {
+      caught = std::current_exception();
+    }
+  }
+  ASSERT_TRUE(caught);
+  try {
+    std::rethrow_exception(caught);
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:1:47: tour 'good': max_stops must be >= min_stops");
+  }
+  caught = nullptr;  // destroys the exception object: its destructor is in the core library
+}
+
 TEST(PluginSearchPaths, FromConfigRelativeToTheFile) {
   const fs::path dir = fs::path(::testing::TempDir()) / "reconplan_search_paths";
   fs::create_directories(dir);

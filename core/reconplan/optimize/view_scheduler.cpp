@@ -485,7 +485,7 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
     set_size_sum += set.size();
     gains.emplace_back(iteration, gain);
     window_gain += gain;
-    while (!gains.empty() && gains.front().first + options_.convergence_window <= iteration) {
+    while (gains.size() > 2 && gains.front().first + options_.convergence_window <= iteration) {
       window_gain -= gains.front().second;
       gains.pop_front();
     }
@@ -503,7 +503,10 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
       }
       next_adapt = iteration + adapt_every;
     }
-    if (iteration - window_start >= options_.convergence_window &&
+    // The window holds at least two rounds (with wide relaxed sets one round can exceed K
+    // iterations), and a window over which O rose is not converged: relaxed rounds move views
+    // together and may overshoot, and the following rounds repair it.
+    if (iteration - window_start >= options_.convergence_window && gains.size() >= 2 && window_gain >= 0.0 &&
         window_gain <= options_.convergence_threshold * std::abs(backend.objective())) {
       // Converged; an adaptation that still changes the view count restarts the window.
       if (options_.adapt_view_count && adapt_view_count(adaptation++, adaptations) > 0) {

@@ -22,8 +22,9 @@
 //   3. each view takes the best safe candidate if it beats its current pose (raw ΔO and penalised
 //      cost), so every accepted move lowers O at the time it is accepted (under exact
 //      independence); the views that move are moved to their new poses (Backend::move_views).
-// One iteration = one view optimized. Termination: the summed gain of the last `window`
-// iterations below `threshold`·O, max iterations, max wall time, or the external Termination.
+// One iteration = one view optimized. Termination: the summed gain of the rounds of the last
+// `window` iterations (at least two rounds) between 0 and `threshold`·O, max iterations, max wall
+// time, or the external Termination.
 //
 // Optional view count adaptation (beyond the paper, §6.6): periodically remove views whose
 // removal raises O by less than `removal_threshold`, and, while the fraction of samples with

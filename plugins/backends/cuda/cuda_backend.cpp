@@ -5,6 +5,7 @@
 // | device                 | 0        |      | CUDA device index                                               |
 // | ray_epsilon_m          | 0.02     | m    | visibility segments stop this short of the sample (as `cpu`)     |
 // | max_queries_per_launch | 67108864 |      | visible (candidate, sample) pairs per launch group (~60 B each)  |
+// | time_kernels           | false    |      | GPU time per phase in the statistics (CUDA events; docs/gpu.md)  |
 //
 // Without nvcc at build time the plugin still loads; setup() then throws a DeviceError that says
 // how to get a CUDA build.
@@ -55,6 +56,8 @@ ParameterSchema CudaBackend::schema() {
   s.integer("max_queries_per_launch", 1 << 26)
       .range(1 << 16, std::int64_t(1) << 30)
       .describe("visible (candidate, sample) pairs per launch group; bounds device memory (24 bytes each)");
+  s.boolean("time_kernels", false)
+      .describe("measure the GPU time of every phase with CUDA events (statistics: kernel_times); costs a few us per phase");
   return s;
 }
 
@@ -63,7 +66,8 @@ ParameterSchema CudaBackend::schema() {
 CudaBackend::CudaBackend(const ParameterSet& params)
     : device_index_(static_cast<int>(params.get_int("device"))),
       ray_epsilon_m_(params.get_real("ray_epsilon_m")),
-      max_queries_(params.get_int("max_queries_per_launch")) {
+      max_queries_(params.get_int("max_queries_per_launch")),
+      time_kernels_(params.get_bool("time_kernels")) {
 #if defined(RECONPLAN_WITH_CUDA)
   open_device(device_index_);
 #else
@@ -263,6 +267,7 @@ struct DeviceState {
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     if (ids == opened_for && opened_version == state_version) return;
+    auto phase = profile.phase(stream, "moving views: their rays and the samples they keep saturated");
     std::vector<std::uint8_t> mask(num_views, 0);
     for (std::uint32_t id : ids) mask[id] = 1;
     removed.upload_async(mask, stream, "moving views");
@@ -284,6 +289,7 @@ void CudaBackend::setup(const EngineScene& scene) {
   const auto t0 = std::chrono::steady_clock::now();
   auto d = std::make_unique<DeviceState>();
   d->info = open_device(device_index_);
+  d->profile.enable_kernel_timing(time_kernels_);
   if (!scene.heuristic->has_device_code()) {
     throw DeviceError("cuda backend: the heuristic plugin has no device code (it was built without nvcc); rebuild "
                       "reconplan with the CUDA toolkit or set `backend: cpu`");
@@ -382,6 +388,7 @@ void CudaBackend::refresh() {
                          d.counters.data(), d.stream);
   d.recompute_touched = false;
   const std::uint32_t dirty = d.read_counter(0, "collecting changed samples");
+  auto phase = d.profile.phase(d.stream, "refresh: h of changed samples, O");
   if (dirty > 0) {
     d.values.reserve_discard(dirty, "h of changed samples");
     scene_.heuristic->device_sample_values(d.lists_view(), d.dirty.data(), dirty, d.values.data(), d.stream);
@@ -413,6 +420,7 @@ void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
   d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(cands.size()), d.rules_now(), d.stream,
               [&](const VisibleGroup& g) {
                 if (g.num_queries == 0) return;
+                auto phase = d.profile.phase(d.stream, "adding rays: pair terms, list writes");
                 // Each new ray's pair terms with the rays already there: h grows by exactly that.
                 d.gains.reserve_discard(g.num_queries, "ray gains");
                 scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(),
@@ -505,6 +513,7 @@ void CudaBackend::move_views(std::span<const std::uint32_t> ids, std::span<const
 
 void CudaBackend::remove_rays(std::span<const std::uint32_t> ids) {
   DeviceState& d = *device_;
+  auto phase = d.profile.phase(d.stream, "removing rays");
   std::vector<std::uint8_t> removed(views_.size(), 0);
   for (std::uint32_t id : ids) removed[id] = 1;
   d.removed.upload_async(removed, d.stream, "views to deactivate");
@@ -582,9 +591,12 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     d.prepare_moving_views(std::move(moving), views_.size(), *scene_.heuristic);
     rules.opened_by_moving = d.opened.data();
   }
-  d.open_clusters.reserve_discard(std::max<std::uint32_t>(d.scene->samples().num_clusters, 1), "open clusters");
+  {
+    auto phase = d.profile.phase(d.stream, "marking open clusters");
+    d.open_clusters.reserve_discard(std::max<std::uint32_t>(d.scene->samples().num_clusters, 1), "open clusters");
   launch_mark_open_clusters(d.scene->samples(), d.h.data(), rules.h_max, rules.opened_by_moving,
                             d.open_clusters.data(), d.stream);
+  }
   rules.open_clusters = d.open_clusters.data();
   d.candidates.upload_async(cands, d.stream, "candidates");
   d.requests.upload_async(requests, d.stream, "candidates");
@@ -593,32 +605,39 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
   d.results.reserve_discard(k, "candidate results");
   d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(k), rules, d.stream, [&](const VisibleGroup& g) {
     const std::uint32_t m = g.num_candidates;
-    if (g.num_queries > 0) {
-      d.gains.reserve_discard(g.num_queries, "ray gains");
-      scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(), d.stream);
-    }
     MovingRemoval removal;
-    if (g.removal_index) {  // the moving views' rays: their pair terms give h without them
-      d.removal_gains.reserve_discard(std::max<std::uint32_t>(g.num_removal, 1), "ray gains");
-      if (g.num_removal > 0) {
-        scene_.heuristic->device_ray_gains(d.lists_view(), g.removal, g.num_removal, d.removal_gains.data(),
-                                           d.stream);
+    {
+      auto phase = d.profile.phase(d.stream, "pair terms of visible samples");
+      if (g.num_queries > 0) {
+        d.gains.reserve_discard(g.num_queries, "ray gains");
+        scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(), d.stream);
       }
-      removal.index = g.removal_index;
-      removal.delta_h = d.removal_gains.data();
+      if (g.removal_index) {  // the moving views' rays: their pair terms give h without them
+        d.removal_gains.reserve_discard(std::max<std::uint32_t>(g.num_removal, 1), "ray gains");
+        if (g.num_removal > 0) {
+          scene_.heuristic->device_ray_gains(d.lists_view(), g.removal, g.num_removal, d.removal_gains.data(),
+                                             d.stream);
+        }
+        removal.index = g.removal_index;
+        removal.delta_h = d.removal_gains.data();
+      }
     }
-    d.group_count.reserve_discard(m, "candidate groups");
-    d.group_count.fill_zero(d.stream, "candidate groups");
-    launch_count_per_candidate(g.candidate, g.num_queries, g.first_candidate, d.group_count.data(), d.stream);
-    d.group_begin.reserve_discard(m, "candidate groups");
-    d.cursor.reserve_discard(m, "candidate groups");
-    launch_group_offsets(d.group_count.data(), m, d.group_begin.data(), d.cursor.data(), d.stream);
-    // Every query belongs to one candidate of the group: the groups fill num_queries entries.
-    d.grouped.reserve_discard(4 * std::max<std::size_t>(g.num_queries, 1), "grouped candidate samples");
-    d.grouped_scratch.reserve_discard(4 * std::max<std::size_t>(g.num_queries, 1), "grouped candidate samples");
-    launch_group_gains(g.queries, g.candidate, d.gains.data(), g.num_queries, d.h.data(), d.count.data(), d.params,
-                       d.scene->samples(), d.candidates.data(), g.first_candidate, removal, d.cursor.data(),
-                       d.grouped.data(), d.stream);
+    {
+      auto phase = d.profile.phase(d.stream, "grouping per candidate");
+      d.group_count.reserve_discard(m, "candidate groups");
+      d.group_count.fill_zero(d.stream, "candidate groups");
+      launch_count_per_candidate(g.candidate, g.num_queries, g.first_candidate, d.group_count.data(), d.stream);
+      d.group_begin.reserve_discard(m, "candidate groups");
+      d.cursor.reserve_discard(m, "candidate groups");
+      launch_group_offsets(d.group_count.data(), m, d.group_begin.data(), d.cursor.data(), d.stream);
+      // Every query belongs to one candidate of the group: the groups fill num_queries entries.
+      d.grouped.reserve_discard(4 * std::max<std::size_t>(g.num_queries, 1), "grouped candidate samples");
+      d.grouped_scratch.reserve_discard(4 * std::max<std::size_t>(g.num_queries, 1), "grouped candidate samples");
+      launch_group_gains(g.queries, g.candidate, d.gains.data(), g.num_queries, d.h.data(), d.count.data(),
+                         d.params, d.scene->samples(), d.candidates.data(), g.first_candidate, removal,
+                         d.cursor.data(), d.grouped.data(), d.stream);
+    }
+    auto phase = d.profile.phase(d.stream, "orientation search");
     launch_orientation_search(d.tables->view(), d.requests.data() + g.first_candidate, m, d.group_begin.data(),
                               d.group_count.data(), d.grouped.data(), d.grouped_scratch.data(),
                               d.results.data() + g.first_candidate, d.stream);
@@ -787,6 +806,7 @@ nlohmann::json CudaBackend::statistics() const {
   j["device_bytes_now"] = DeviceMemoryTally::current().load();
   j["device_bytes_peak"] = DeviceMemoryTally::peak().load();
   j["synchronizations"] = d.profile.to_json();
+  if (time_kernels_) j["kernel_times"] = d.profile.kernel_times();
   return j;
 }
 

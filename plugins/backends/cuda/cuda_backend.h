@@ -73,6 +73,7 @@ class CudaBackend final : public Backend {
   int device_index_;
   double ray_epsilon_m_;
   std::int64_t max_queries_;
+  bool time_kernels_;
   std::unique_ptr<DeviceState> device_;
   std::vector<ViewRecord> views_;
   EngineScene scene_;

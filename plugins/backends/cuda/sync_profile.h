@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cuda_check.h"
+#include "kernel_timer.h"
 
 namespace reconplan::cuda {
 
@@ -28,7 +29,12 @@ class SyncProfile {
     e.wait_ns += ns(t1 - t0);
     if (last_ != Clock::time_point{}) e.host_ns += ns(t0 - last_);
     last_ = t1;
+    timer_.collect();
   }
+  /// Times the device work launched on `stream` in its scope as "call: what" (when enabled).
+  KernelTimer::Phase phase(cudaStream_t stream, const char* what) { return {timer_, stream, context_ + what}; }
+  void enable_kernel_timing(bool on) { timer_.enable(on); }
+  nlohmann::json kernel_times() const { return timer_.to_json(); }
   /// A backend call begins: its steps are reported as "call: step", and the caller's host time
   /// since the previous call is not charged to its first step.
   void call_started(const char* call) {
@@ -55,6 +61,7 @@ class SyncProfile {
   std::map<std::string, Entry> entries_;
   Clock::time_point last_{};
   std::string context_;
+  KernelTimer timer_;
 };
 
 }  // namespace reconplan::cuda

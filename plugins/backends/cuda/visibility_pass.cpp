@@ -24,8 +24,11 @@ void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_ca
   // 1. Count the work items of every candidate.
   per_candidate_.reserve_discard(num_candidates, "per-candidate counters");
   per_candidate_.fill_zero(stream, "clearing per-candidate counters");
-  launch_cull_clusters(candidates, 0, num_candidates, samples, rules, nullptr, 0, nullptr, per_candidate_.data(),
-                       stream);
+  {
+    auto phase = profile_.phase(stream, "culling clusters (count)");
+    launch_cull_clusters(candidates, 0, num_candidates, samples, rules, nullptr, 0, nullptr, per_candidate_.data(),
+                         stream);
+  }
   host_counts_.resize(num_candidates);
   check_cuda(cudaMemcpyAsync(host_counts_.data(), per_candidate_.data(), num_candidates * sizeof(std::uint32_t),
                              cudaMemcpyDeviceToHost, stream),
@@ -49,25 +52,28 @@ void VisibilityPass::run(const DeviceCandidate* candidates, std::uint32_t num_ca
     }
     if (items > 0) {
       // 3. Cull (emit) and trace the group.
-      items_.reserve_discard(items, "candidate work items");
-      check_cuda(cudaMemsetAsync(counters_.data(), 0, 3 * sizeof(std::uint32_t), stream), "cudaMemsetAsync");
-      launch_cull_clusters(candidates, first, end - first, samples, rules, items_.data(),
-                           static_cast<std::uint32_t>(items_.capacity()), counters_.data(), nullptr, stream);
       VisibleQueries out;
-      out.queries = queries_.data();
-      out.candidate = query_candidate_.data();
-      out.capacity = static_cast<std::uint32_t>(queries_.capacity());
-      out.counter = counters_.data() + 1;
-      out.rays_traced = rays_counter_.data();
-      if (with_removal) {  // as large as the query buffer: at most one removal ray per query
-        removal_.reserve_discard(queries_.capacity(), "moving views' rays");
-        removal_index_.reserve_discard(queries_.capacity(), "moving views' rays");
-        out.removal = removal_.data();
-        out.removal_index = removal_index_.data();
-        out.removal_counter = counters_.data() + 2;
+      {
+        auto phase = profile_.phase(stream, "culling clusters and tracing visibility rays");
+        items_.reserve_discard(items, "candidate work items");
+        check_cuda(cudaMemsetAsync(counters_.data(), 0, 3 * sizeof(std::uint32_t), stream), "cudaMemsetAsync");
+        launch_cull_clusters(candidates, first, end - first, samples, rules, items_.data(),
+                             static_cast<std::uint32_t>(items_.capacity()), counters_.data(), nullptr, stream);
+        out.queries = queries_.data();
+        out.candidate = query_candidate_.data();
+        out.capacity = static_cast<std::uint32_t>(queries_.capacity());
+        out.counter = counters_.data() + 1;
+        out.rays_traced = rays_counter_.data();
+        if (with_removal) {  // as large as the query buffer: at most one removal ray per query
+          removal_.reserve_discard(queries_.capacity(), "moving views' rays");
+          removal_index_.reserve_discard(queries_.capacity(), "moving views' rays");
+          out.removal = removal_.data();
+          out.removal_index = removal_index_.data();
+          out.removal_counter = counters_.data() + 2;
+        }
+        launch_trace_items(items_.data(), static_cast<std::uint32_t>(items), candidates, samples, scene_.bvh(),
+                           rules, out, stream);
       }
-      launch_trace_items(items_.data(), static_cast<std::uint32_t>(items), candidates, samples, scene_.bvh(), rules,
-                         out, stream);
       std::uint32_t found[2] = {0, 0};  // visible samples, moving views' rays
       check_cuda(cudaMemcpyAsync(found, counters_.data() + 1, sizeof found, cudaMemcpyDeviceToHost, stream),
                  "reading the visible-sample count");

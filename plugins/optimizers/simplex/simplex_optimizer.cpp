@@ -11,10 +11,12 @@
 // | steps_per_round        | int  | 1       | Nelder-Mead steps per round (1: the paper's schedule;   |
 // |                        |      |         | more reuse the round's vertex costs, fewer evaluations  |
 // |                        |      |         | per step; 3 helped on goth1-like, not on town-small)    |
-// | speculative_trials     | text | auto    | ask each round's possible trial points with the vertices|
+// | speculative_trials     | text | off     | ask each round's possible trial points with the vertices|
 // |                        |      |         | in one backend call (same steps, ~3x the evaluations,   |
 // |                        |      |         | a third of the calls): on, off, auto (on for backends   |
-// |                        |      |         | that prefer wide batches: cuda)                         |
+// |                        |      |         | that prefer wide batches). Off by default: on the H100  |
+// |                        |      |         | the evaluations cost more than the calls saved          |
+// |                        |      |         | (goth1: 98 % after 3.9 s off, 5.4 s on; docs/gpu.md)    |
 // | max_iterations         | int  | 0       | views optimized before stopping; 0 = no limit           |
 // | max_time_s             | real | 0       | wall time limit; 0 = none                               |
 // | convergence_window     | int  | 100     | K: iterations over which the gain is summed             |
@@ -53,9 +55,9 @@ class SimplexOptimizer final : public ScheduledOptimizer {
         .describe("a simplex whose longest edge falls below this fraction of d_max is re-created");
     s.integer("steps_per_round", 1).range(1, 100)
         .describe("Nelder-Mead steps per round (1: the paper); more steps reuse the round's vertex costs");
-    s.text("speculative_trials", "auto").one_of({"auto", "on", "off"})
+    s.text("speculative_trials", "off").one_of({"auto", "on", "off"})
         .describe("evaluate a round's possible trial points together with the vertices (one backend call per round "
-                  "instead of three, about 3x the evaluations); auto: on for backends preferring wide batches (cuda)");
+                  "instead of three, about 3x the evaluations); auto: on for backends preferring wide batches");
     add_view_scheduler_parameters(s);
     return s;
   }

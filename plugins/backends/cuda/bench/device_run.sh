@@ -9,10 +9,13 @@
 #   plan-cuda  reconplan plan -c configs/paper-goth1.yaml (the paper's goth1 setting) on the cuda
 #              backend until converged (at most 60 s), sampling GPU utilisation every 0.2 s;
 #              time per stage and the backend's counters (device memory peak) in summary.json
+#   plan-profile the same with backend.time_kernels: GPU time per phase (CUDA events)
 #   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
 #   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
 #   plan-converge paper-goth1 on cuda to convergence (<= 60 s): 15 m and 10 m spacing, no speculation
 #              (at 25 m and 15 m)
+#   plan-spacing paper-goth1 on cuda to convergence (<= 60 s): relaxed spacing 25, 20, 15, 12 m without
+#              speculation, 15 m with it
 #   plan-matrix 25-s paper-goth1 plans on cuda: exact vs relaxed independence, speculation on/off
 #              (where the optimize stage's time goes: scheduler activities and device syncs)
 #   nsys       a 15-s relaxed plan under Nsight Systems, kernel and API summaries (if nsys exists)
@@ -71,6 +74,8 @@ for step in "$@"; do
       awk -F', ' '{ gsub(/ %/, "", $2); gsub(/ MiB/, "", $3); if ($2 + 0 > 0) { n++; u += $2 }; if ($3 + 0 > m) m = $3 + 0 }
         END { printf "  GPU utilisation while busy: mean %.0f %% over %d samples (0.2 s); memory used peak %d MiB\n", n ? u / n : 0, n, m }' \
         "$logs/gpu_util.csv" | tee -a "$out/summaries.txt" ;;
+    plan-profile)  # the default plan with the GPU time of every phase (backend.time_kernels)
+      plan plan_profile 60 --set backend.time_kernels=true ;;
     plan-nospec)
       plan plan_nospec 30 --set optimizer.speculative_trials=off ;;
     plan-converge)  # to convergence (at most 60 s each): the settings around the default
@@ -78,6 +83,10 @@ for step in "$@"; do
       plan conv_spacing10 60 --set optimizer.relaxed_spacing_m=10
       plan conv_nospec 60 --set optimizer.speculative_trials=off
       plan conv_nospec15 60 --set optimizer.speculative_trials=off --set optimizer.relaxed_spacing_m=15 ;;
+    plan-spacing)  # to convergence (<= 60 s each), no speculation: the relaxed spacing
+      for m in 25 20 15 12; do plan "space${m}_nospec" 60 --set optimizer.speculative_trials=off \
+        --set optimizer.relaxed_spacing_m=$m; done
+      plan space15_spec 60 --set optimizer.speculative_trials=on --set optimizer.relaxed_spacing_m=15 ;;
     plan-matrix)
       plan exact_spec 25 --set optimizer.independence=exact --set optimizer.speculative_trials=on
       plan relaxed_spec 25 --set optimizer.independence=relaxed --set optimizer.speculative_trials=on

@@ -51,6 +51,9 @@ def main():
     for name, e in rows[:12]:
         print("  sync {:<58} {:>7} x  wait {:7.3f} s  host {:7.3f} s".format(name, e["count"], e["wait_s"],
                                                                             e["host_s"]))
+    kernels = stats.get("kernel_times", {})
+    for name, e in sorted(kernels.items(), key=lambda kv: -kv[1]["gpu_s"])[:14]:
+        print("  gpu  {:<58} {:>7} x  {:7.3f} s".format(name, e["count"], e["gpu_s"]))
     if stats:
         print("  device bytes peak {:.1f} MiB, candidates/s {:.0f}".format(
             stats.get("device_bytes_peak", 0) / 2**20, stats.get("candidates_per_second", 0.0)))
