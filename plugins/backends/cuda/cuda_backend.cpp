@@ -266,7 +266,11 @@ struct DeviceState {
   void prepare_moving_views(std::vector<std::uint32_t> ids, std::size_t num_views, const Heuristic& heuristic) {
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    if (ids == opened_for && opened_version == state_version) return;
+    // The marks of a superset serve as well (a sample opened by another moving view has zero
+    // gain for a candidate whose own view does not open it): the later phases of a round ask
+    // for fewer views than its first.
+    if (opened_version == state_version && std::includes(opened_for.begin(), opened_for.end(), ids.begin(), ids.end()))
+      return;
     auto phase = profile.phase(stream, "moving views: their rays and the samples they keep saturated");
     std::vector<std::uint8_t> mask(num_views, 0);
     for (std::uint32_t id : ids) mask[id] = 1;
@@ -451,7 +455,7 @@ void CudaBackend::set_views(std::span<const ViewPose> poses) {
     const std::vector<std::uint8_t> all(views_.size(), 1);
     d.removed.upload_async(all, d.stream, "views to remove");
     launch_remove_views(d.lists(), d.removed.data(), static_cast<std::uint32_t>(all.size()), d.touched.data(),
-                        d.stream);
+                        nullptr, 0, nullptr, d.stream);
     d.recompute_touched = true;
   }
   d.num_rays = 0;
@@ -518,11 +522,21 @@ void CudaBackend::remove_rays(std::span<const std::uint32_t> ids) {
   for (std::uint32_t id : ids) removed[id] = 1;
   d.removed.upload_async(removed, d.stream, "views to deactivate");
   const auto num_views = static_cast<std::uint32_t>(removed.size());
-  // The removed rays and their pair terms with the rest of their lists (lists still intact).
-  const std::uint32_t found = d.marked_view_rays(num_views, *scene_.heuristic);
-  launch_remove_views(d.lists(), d.removed.data(), num_views, d.touched.data(), d.stream);
-  launch_apply_ray_changes(d.view_rays.data(), d.gains.data(), found, -1.0f, d.touched.data(), d.count.data(),
-                           d.h.data(), d.stream);
+  // One scan removes the rays and collects them; their pair terms with the rest of their lists
+  // are then taken from the lists without them (the same terms: a ray's own view is skipped).
+  d.view_rays.reserve_discard(std::max<std::size_t>(d.view_rays.capacity(), d.scene->num_samples()), "the views' rays");
+  d.clear_counters();
+  launch_remove_views(d.lists(), d.removed.data(), num_views, d.touched.data(), d.view_rays.data(),
+                      static_cast<std::uint32_t>(d.view_rays.capacity()), d.counters.data(), d.stream);
+  const std::uint32_t found = d.read_counter(0, "removing the views' rays");
+  if (found <= d.view_rays.capacity()) {
+    d.gains.reserve_discard(std::max<std::uint32_t>(found, 1), "ray gains");
+    if (found > 0) scene_.heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), found, d.gains.data(), d.stream);
+    launch_apply_ray_changes(d.view_rays.data(), d.gains.data(), found, -1.0f, d.touched.data(), d.count.data(),
+                             d.h.data(), d.stream);
+  } else {
+    d.recompute_touched = true;  // more rays than the buffer held: h of every touched sample from its list
+  }
   for (std::uint32_t id : ids) views_[id].active = false;
 }
 

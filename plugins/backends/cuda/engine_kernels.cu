@@ -3,6 +3,7 @@
 #include <cub/block/block_scan.cuh>
 
 #include "cuda_check.h"
+#include "warp_append.cuh"
 
 namespace reconplan::cuda {
 namespace {
@@ -57,21 +58,58 @@ __global__ void write_rays_kernel(const RayGainQuery* __restrict__ q, std::uint3
   atomicAdd(touched + s, 1u);
 }
 
+// List scans (removing and finding views' rays) give each sample a tile of kTile lanes that read
+// its list together: consecutive lanes read consecutive rays (coalesced), where one thread per
+// sample made every load hit a different list. Loops run to the warp's longest list so that
+// ballots see the whole warp.
+constexpr unsigned kTile = 8;
+
+struct ListTile {
+  std::uint32_t sample, sub, count, warp_max;
+  unsigned tile_bits;  ///< this tile's lanes in a warp mask
+  bool valid;
+};
+
+__device__ __forceinline__ ListTile list_tile(const DeviceLists& lists) {
+  ListTile t;
+  const std::uint32_t g = blockIdx.x * blockDim.x + threadIdx.x;
+  t.sample = g / kTile;
+  t.sub = g % kTile;
+  t.valid = t.sample < lists.num_samples;
+  t.count = t.valid ? lists.count[t.sample] : 0u;
+  std::uint32_t m = t.count;
+  for (int o = 16; o > 0; o >>= 1) m = max(m, __shfl_xor_sync(kFullMask, m, o));
+  t.warp_max = m;
+  t.tile_bits = ((1u << kTile) - 1u) << ((threadIdx.x & 31) / kTile * kTile);
+  return t;
+}
+
 __global__ void remove_views_kernel(DeviceLists lists, const std::uint8_t* __restrict__ removed,
-                                    std::uint32_t num_views, std::uint32_t* __restrict__ touched) {
-  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
-  if (s >= lists.num_samples) return;
-  ObservationRay* r = lists.rays + lists.offset[s];
-  const std::uint32_t n = lists.count[s];
+                                    std::uint32_t num_views, std::uint32_t* __restrict__ touched,
+                                    RayGainQuery* __restrict__ out, std::uint32_t capacity,
+                                    std::uint32_t* out_counter) {
+  const ListTile t = list_tile(lists);
+  ObservationRay* r = t.valid ? lists.rays + lists.offset[t.sample] : nullptr;
+  const unsigned below = (1u << (threadIdx.x & 31)) - 1u;
   std::uint32_t kept = 0;
-  for (std::uint32_t k = 0; k < n; ++k) {
-    const ObservationRay ray = r[k];
-    const bool drop = ray.view < num_views && removed[ray.view];
-    if (!drop) r[kept++] = ray;
+  for (std::uint32_t base = 0; base < t.warp_max; base += kTile) {
+    const std::uint32_t k = base + t.sub;
+    const bool valid = k < t.count;
+    const ObservationRay ray = valid ? r[k] : ObservationRay{};
+    const bool drop = valid && ray.view < num_views && removed[ray.view];
+    const unsigned keep_mask = __ballot_sync(kFullMask, valid && !drop) & t.tile_bits;
+    // In place: every write goes to a position at or before this chunk, whose rays the tile has
+    // read already (the ballot orders the reads before the writes).
+    if (valid && !drop) r[kept + __popc(keep_mask & below)] = ray;
+    kept += __popc(keep_mask);
+    if (out) {
+      const std::uint32_t slot = warp_append(drop, out_counter);
+      if (drop && slot < capacity) out[slot] = RayGainQuery{t.sample, ray};
+    }
   }
-  if (kept != n) {
-    lists.count[s] = kept;
-    touched[s] += n - kept;
+  if (t.valid && t.sub == 0 && kept != t.count) {
+    lists.count[t.sample] = kept;
+    touched[t.sample] += t.count - kept;
   }
 }
 
@@ -117,15 +155,14 @@ __global__ void apply_ray_changes_kernel(const RayGainQuery* __restrict__ q, con
 __global__ void find_rays_of_views_kernel(DeviceLists lists, const std::uint8_t* __restrict__ removed,
                                           std::uint32_t num_views, RayGainQuery* __restrict__ out,
                                           std::uint32_t capacity, std::uint32_t* counter) {
-  const std::uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
-  if (s >= lists.num_samples) return;
-  const ObservationRay* r = lists.rays + lists.offset[s];
-  for (std::uint32_t k = 0, n = lists.count[s]; k < n; ++k) {
-    const ObservationRay ray = r[k];
-    if (ray.view < num_views && removed[ray.view]) {
-      const std::uint32_t slot = atomicAdd(counter, 1u);
-      if (slot < capacity) out[slot] = RayGainQuery{s, ray};
-    }
+  const ListTile t = list_tile(lists);
+  const ObservationRay* r = t.valid ? lists.rays + lists.offset[t.sample] : nullptr;
+  for (std::uint32_t base = 0; base < t.warp_max; base += kTile) {
+    const std::uint32_t k = base + t.sub;
+    const ObservationRay ray = k < t.count ? r[k] : ObservationRay{};
+    const bool take = k < t.count && ray.view < num_views && removed[ray.view];
+    const std::uint32_t slot = warp_append(take, counter);
+    if (take && slot < capacity) out[slot] = RayGainQuery{t.sample, ray};
   }
 }
 
@@ -161,10 +198,24 @@ __global__ void objective_kernel(const float* __restrict__ h, const std::uint32_
   block_add(v, sum);
 }
 
+/// Reserves one slot per lane in counter[key] with one atomic per distinct key of the warp: the
+/// queries of a candidate lie in runs (each traced warp appends one candidate's samples), and one
+/// atomic per query on a few counters serialises. All lanes must call it; invalid ones pass
+/// kNoKey. Returns the lane's slot (counter's old value plus its rank among equal keys).
+constexpr std::uint32_t kNoKey = 0xffffffffu;
+__device__ __forceinline__ std::uint32_t append_by_key(std::uint32_t key, std::uint32_t* counters) {
+  const unsigned peers = __match_any_sync(kFullMask, key);
+  const int lane = threadIdx.x & 31, leader = __ffs(peers) - 1;
+  std::uint32_t base = 0;
+  if (lane == leader && key != kNoKey) base = atomicAdd(counters + key, static_cast<std::uint32_t>(__popc(peers)));
+  base = __shfl_sync(kFullMask, base, leader);
+  return base + static_cast<std::uint32_t>(__popc(peers & ((1u << lane) - 1u)));
+}
+
 __global__ void count_per_candidate_kernel(const std::uint32_t* __restrict__ candidate, std::uint32_t n,
                                            std::uint32_t first, std::uint32_t* __restrict__ counts) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < n) atomicAdd(counts + (candidate[i] - first), 1u);
+  append_by_key(i < n ? candidate[i] - first : kNoKey, counts);
 }
 
 constexpr unsigned kScanThreads = 1024;
@@ -195,6 +246,7 @@ __global__ void group_gains_kernel(const RayGainQuery* __restrict__ q, const std
                                    std::uint32_t first, MovingRemoval removal, std::uint32_t* __restrict__ cursor,
                                    float4* __restrict__ grouped) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  const std::uint32_t slot = append_by_key(i < n ? candidate[i] - first : kNoKey, cursor);
   if (i >= n) return;
   const std::uint32_t s = q[i].sample, k = candidate[i];
   unsigned c = count[s];
@@ -210,7 +262,7 @@ __global__ void group_gains_kernel(const RayGainQuery* __restrict__ q, const std
   const float inv = 1.0f / q[i].ray.distance_m;
   const float4 out = make_float4((p.x - cand.position[0]) * inv, (p.y - cand.position[1]) * inv,
                                  (p.z - cand.position[2]) * inv, g);
-  grouped[atomicAdd(cursor + (k - first), 1u)] = out;
+  grouped[slot] = out;
 }
 
 __global__ void find_view_rays_kernel(DeviceLists lists, std::uint32_t view, RayGainQuery* __restrict__ out,
@@ -288,9 +340,11 @@ void launch_write_rays(const RayGainQuery* queries, std::uint32_t n, DeviceLists
 }
 
 void launch_remove_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
-                         std::uint32_t* touched, cudaStream_t stream) {
+                         std::uint32_t* touched, RayGainQuery* out, std::uint32_t capacity, std::uint32_t* out_counter,
+                         cudaStream_t stream) {
   if (!lists.num_samples) return;
-  remove_views_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, removed, num_views, touched);
+  remove_views_kernel<<<blocks_for(lists.num_samples * kTile), kThreads, 0, stream>>>(
+      lists, removed, num_views, touched, out, capacity, out_counter);
   check_launch("remove_views_kernel");
 }
 
@@ -312,8 +366,8 @@ void launch_apply_ray_changes(const RayGainQuery* queries, const float* delta_h,
 void launch_find_rays_of_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
                                RayGainQuery* out, std::uint32_t capacity, std::uint32_t* counter, cudaStream_t stream) {
   if (!lists.num_samples) return;
-  find_rays_of_views_kernel<<<blocks_for(lists.num_samples), kThreads, 0, stream>>>(lists, removed, num_views, out,
-                                                                                   capacity, counter);
+  find_rays_of_views_kernel<<<blocks_for(lists.num_samples * kTile), kThreads, 0, stream>>>(lists, removed, num_views,
+                                                                                           out, capacity, counter);
   check_launch("find_rays_of_views_kernel");
 }
 

@@ -36,9 +36,11 @@ void launch_write_rays(const RayGainQuery* queries, std::uint32_t n, DeviceLists
 
 // --- removing views --------------------------------------------------------------------------------
 /// Removes the rays of views with removed[view] != 0 from every list (order kept); touched[s] +=
-/// the number of rays removed from s.
+/// the number of rays removed from s. With `out`, the removed rays are appended there as well
+/// (*out_counter counts them all, the first `capacity` are written).
 void launch_remove_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,
-                         std::uint32_t* touched, cudaStream_t stream);
+                         std::uint32_t* touched, RayGainQuery* out, std::uint32_t capacity, std::uint32_t* out_counter,
+                         cudaStream_t stream);
 /// Appends (sample, ray) for every ray of a view with removed[view] != 0; *counter counts them
 /// all, but only the first `capacity` are written (the caller grows `out` and repeats if needed).
 void launch_find_rays_of_views(DeviceLists lists, const std::uint8_t* removed, std::uint32_t num_views,

@@ -1,25 +1,13 @@
 #include "visibility_kernels.h"
 
 #include "cuda_check.h"
+#include "warp_append.cuh"
 #include "visibility_rules.cuh"
 
 namespace reconplan::cuda {
 namespace {
 
 constexpr unsigned kFullMask = 0xffffffffu;
-
-/// Warp-aggregated append: one atomic per warp; returns this lane's slot (valid where `take`).
-__device__ __forceinline__ std::uint32_t warp_append(bool take, std::uint32_t* counter) {
-  const unsigned mask = __ballot_sync(kFullMask, take);
-  const int lane = threadIdx.x & 31;
-  std::uint32_t base = 0;
-  if (mask != 0) {
-    const int leader = __ffs(mask) - 1;
-    if (lane == leader) base = atomicAdd(counter, static_cast<std::uint32_t>(__popc(mask)));
-    base = __shfl_sync(kFullMask, base, leader);
-  }
-  return base + static_cast<std::uint32_t>(__popc(mask & ((1u << lane) - 1u)));
-}
 
 /// min over the box of n · (x − c) > 0: the box lies wholly on the outer side of the plane.
 __device__ __forceinline__ bool box_outside_plane(const float4 lo, const float4 hi, float nx, float ny, float nz,
