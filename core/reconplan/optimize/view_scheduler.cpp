@@ -216,14 +216,46 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     }
     tbb::parallel_for(std::size_t{0}, slots.size(), [&](std::size_t k) { fn(slots[k]); });
   };
+  // A slot's next points and their clearance.
+  auto ask_next = [&](Slot& s) {
+    s.asked.clear();
+    if (!s.running) return;
+    s.asked = views_[s.id].search->ask();
+    if (s.asked.empty()) { s.running = false; return; }
+    s.costs.assign(s.asked.size(), CandidateCost{});
+    for (std::size_t i = 0; i < s.asked.size(); ++i) {
+      s.costs[i].clearance = s.asked[i].allFinite() ? airspace.clearance(s.asked[i]) : 0.0;
+    }
+  };
+  std::vector<CandidateResult> results;
+  // The costs of a slot's points (its best move so far updated), told to its search.
+  auto tell_results = [&](Slot& s) {
+    if (s.asked.empty()) return;
+    for (std::size_t i = 0; i < s.asked.size(); ++i) {
+      if (s.query_of[i] < 0) { s.costs[i].cost = kInf; continue; }
+      const CandidateResult& r = results[static_cast<std::size_t>(s.query_of[i])];
+      const double cost = penalised(r.delta_objective, s.costs[i].clearance);
+      s.costs[i].cost = cost;
+      if (r.delta_objective < s.current_delta && cost < s.current_cost && cost < s.best_cost) {
+        s.has_best = true;
+        s.best = r.pose;
+        s.best.position = s.asked[i];
+        s.best_delta = r.delta_objective;
+        s.best_cost = cost;
+      }
+    }
+    views_[s.id].search->tell(s.costs);
+  };
+  // Parallel regions wake the worker threads: each does as much as it can (a tell and the next
+  // ask together), so that a round has one region per phase.
   for_each_slot([&](Slot& s) {
     auto rng = derive_stream(problem_.seed, StreamPurpose::ViewRound, s.id, round);
     views_[s.id].search->begin_round(s.current.position, rng);
     s.current_clearance = airspace.clearance(s.current.position);
+    ask_next(s);
   });
 
   std::vector<CandidateQuery> queries;
-  std::vector<CandidateResult> results;
   for (bool first_phase = true;; first_phase = false) {
     queries.clear();
     if (first_phase) {
@@ -238,16 +270,6 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
         queries.push_back(q);
       }
     }
-    for_each_slot([&](Slot& s) {
-      s.asked.clear();
-      if (!s.running) return;
-      s.asked = views_[s.id].search->ask();
-      if (s.asked.empty()) { s.running = false; return; }
-      s.costs.assign(s.asked.size(), CandidateCost{});
-      for (std::size_t i = 0; i < s.asked.size(); ++i) {
-        s.costs[i].clearance = s.asked[i].allFinite() ? airspace.clearance(s.asked[i]) : 0.0;
-      }
-    });
     bool any_asked = false;
     for (Slot& s : slots) {  // the batch, in slot order (the same for any thread count)
       s.query_of.clear();
@@ -281,22 +303,10 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
         slots[k].current_cost = penalised(results[k].delta_objective, std::max(slots[k].current_clearance, 1e-12));
       }
     }
+    if (!any_asked) break;  // (first phase without asks: only the current poses were needed)
     for_each_slot([&](Slot& s) {
-      if (s.asked.empty()) return;
-      for (std::size_t i = 0; i < s.asked.size(); ++i) {
-        if (s.query_of[i] < 0) { s.costs[i].cost = kInf; continue; }
-        const CandidateResult& r = results[static_cast<std::size_t>(s.query_of[i])];
-        const double cost = penalised(r.delta_objective, s.costs[i].clearance);
-        s.costs[i].cost = cost;
-        if (r.delta_objective < s.current_delta && cost < s.current_cost && cost < s.best_cost) {
-          s.has_best = true;
-          s.best = r.pose;
-          s.best.position = s.asked[i];
-          s.best_delta = r.delta_objective;
-          s.best_cost = cost;
-        }
-      }
-      views_[s.id].search->tell(s.costs);
+      tell_results(s);
+      ask_next(s);
     });
   }
 

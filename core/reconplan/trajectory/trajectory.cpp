@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
 
 #include "reconplan/tour/tour_legs.h"
 #include "reconplan/trajectory/bspline.h"
@@ -149,9 +150,10 @@ class FlightBuilder {
     std::vector<char> ever_rerouted(legs_.size(), 0);
     for (int iteration = 0;; ++iteration) {
       fit();
+      const std::vector<char> safe = legs_safe();
       std::vector<std::size_t> unsafe;
       for (std::size_t l = 0; l < legs_.size(); ++l) {
-        if (!polyline_mode_[l] && !samples_safe(sample_leg(l))) unsafe.push_back(l);
+        if (!polyline_mode_[l] && !safe[l]) unsafe.push_back(l);
       }
       if (unsafe.empty()) break;
       if (iteration < options_.max_reroute_iterations) {
@@ -178,10 +180,16 @@ class FlightBuilder {
 
   /// Samples of the whole flight with distances; throws if anything is unsafe (never expected).
   std::vector<PathSample> samples(std::vector<std::vector<std::size_t>>* leg_sample_ranges) const {
+    std::vector<std::vector<PathSample>> legs(legs_.size());
+    std::vector<char> safe(legs_.size());
+    tbb::parallel_for(std::size_t{0}, legs_.size(), [&](std::size_t l) {
+      legs[l] = sample_leg(l);
+      safe[l] = samples_safe(legs[l]) ? 1 : 0;
+    });
     std::vector<PathSample> all;
     for (std::size_t l = 0; l < legs_.size(); ++l) {
-      auto leg = sample_leg(l);
-      if (!samples_safe(leg)) {
+      auto& leg = legs[l];
+      if (!safe[l]) {
         throw Error(fmt::format("trajectory: leg {} ({} → {}) could not be made safe; this is a bug, please report it",
                                 l, point_str(keys_[l].position), point_str(keys_[l + 1].position)));
       }
@@ -307,6 +315,16 @@ class FlightBuilder {
     out.front().view = a.view;
     out.back().view = b.view;
     return out;
+  }
+
+  /// Per leg: its samples are safe (checked in parallel: the airspace queries are most of a
+  /// trajectory's time, and the legs are independent).
+  std::vector<char> legs_safe() const {
+    std::vector<char> safe(legs_.size(), 1);
+    tbb::parallel_for(std::size_t{0}, legs_.size(), [&](std::size_t l) {
+      if (!polyline_mode_[l]) safe[l] = samples_safe(sample_leg(l)) ? 1 : 0;
+    });
+    return safe;
   }
 
   bool samples_safe(const std::vector<PathSample>& samples) const {
