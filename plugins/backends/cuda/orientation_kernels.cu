@@ -9,7 +9,7 @@ namespace reconplan::cuda {
 namespace {
 
 constexpr int kThreads = 512;  // one block per candidate: few candidates per call must still finish fast
-constexpr int kBatch = 16;        // grid orientations ranked per pass over the samples (rotations in shared memory)
+constexpr int kBatch = 8;         // grid orientations ranked per pass over the samples (16 spills: 2.8x slower on the H100)
 constexpr int kMaxPeaks = 8;
 constexpr unsigned kFullMask = 0xffffffffu;
 constexpr double kPi = 3.14159265358979323846;
