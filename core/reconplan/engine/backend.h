@@ -68,7 +68,9 @@ struct CandidateResult {
   double delta_objective = 0.0;      ///< O(after activating a view at pose) − O(now, without the
                                      ///< moving view if one is named); < 0 is better
   std::uint32_t visible_samples = 0; ///< samples in the real frustum, facing, unoccluded, ≤ d_max,
-                                     ///< that can still gain (h < h_max; others are never ray-cast)
+                                     ///< that can still gain (h < h_max; others are never ray-cast;
+                                     ///< with moving views, a backend may also count saturated samples
+                                     ///< that another moving view of the call would open: zero gain)
 };
 
 /// Summary figures of the current state (all active views).
