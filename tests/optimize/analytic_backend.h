@@ -71,6 +71,7 @@ class AnalyticBackend final : public Backend {
     for (std::size_t k = 0; k < queries.size(); ++k) {
       const CandidateQuery& q = queries[k];
       CandidateResult& r = results[k];
+      searched_queries_ += q.search_orientation ? 1 : 0;
       r.pose.position = q.position;
       r.pose.yaw_deg = q.search_orientation ? 0.0 : q.yaw_deg;
       r.pose.pitch_deg = q.search_orientation ? -90.0 : q.pitch_deg;
@@ -135,6 +136,8 @@ class AnalyticBackend final : public Backend {
 
   const SampleSet& samples() const { return samples_; }
   std::uint64_t batches() const { return batches_; }
+  /// Candidates evaluated with an orientation search (search_orientation = true).
+  std::uint64_t searched_queries() const { return searched_queries_; }
 
  private:
   double weight(const Vec3d& p, std::size_t s) const {
@@ -177,6 +180,7 @@ class AnalyticBackend final : public Backend {
   std::vector<ViewPose> poses_;
   std::vector<bool> active_;
   std::uint64_t batches_ = 0;
+  std::uint64_t searched_queries_ = 0;
   mutable bool dirty_ = true;
   mutable std::vector<float> h_;
   mutable std::vector<double> sum_w_;

@@ -186,6 +186,34 @@ TEST(ViewScheduler, ConvergenceOfWideRoundsIsJudgedOverTwoRoundsWhereORoseNot) {
   }
 }
 
+// keep_known_orientations re-evaluates the simplex vertices with the orientation found in the
+// previous round: on the analytic backend (whose ΔO ignores the orientation) the run is the same,
+// with a fraction of the orientation searches.
+TEST(ViewScheduler, KeptOrientationsReevaluateVerticesWithoutASearch) {
+  auto run = [](bool keep, std::uint64_t* searched) {
+    AnalyticProblem p;
+    ViewSchedulerOptions o = limited(180);
+    o.reevaluated_orientation = keep ? ReevaluatedOrientation::Keep : ReevaluatedOrientation::Search;
+    ViewScheduler s(o, simplex());
+    s.setup(p.problem);
+    auto views = s.solve(Termination()).views;
+    *searched = p.backend->searched_queries();
+    return views;
+  };
+  std::uint64_t searched_again = 0, searched_kept = 0;
+  const auto again = run(false, &searched_again);
+  const auto kept = run(true, &searched_kept);
+  EXPECT_TRUE(test::same_views(again, kept));
+  EXPECT_GT(searched_again, 0u);
+  EXPECT_LT(searched_kept, searched_again / 2);  // four vertices of ~six points a round are known
+  // auto keeps only on backends that prefer wide batches; the analytic one does not.
+  AnalyticProblem p;
+  ViewScheduler s(limited(180), simplex());
+  s.setup(p.problem);
+  EXPECT_EQ(s.solve(Termination()).details["reevaluated_orientation"], "search");
+  EXPECT_EQ(p.backend->searched_queries(), searched_again);
+}
+
 TEST(ViewScheduler, HonoursTheExternalTermination) {
   AnalyticProblem p;
   ViewScheduler s(ViewSchedulerOptions{}, simplex());
@@ -253,6 +281,8 @@ TEST(ViewSchedulerOptions, DefaultsRoundTripAndBadValuesAreRejected) {
   EXPECT_EQ(o.convergence_threshold, d.convergence_threshold);
   EXPECT_EQ(o.target_fraction, d.target_fraction);
   EXPECT_EQ(o.adapt_view_count, d.adapt_view_count);
+  EXPECT_EQ(o.reevaluated_orientation, ReevaluatedOrientation::Auto);
+  EXPECT_EQ(o.independence, Independence::Auto);
 
   ConfigNode node = ConfigNode::map(SourceLocation{"x.yaml", 1, 1});
   node.set("boundary_penalty", ConfigNode::scalar("2", SourceLocation{"x.yaml", 4, 21}));

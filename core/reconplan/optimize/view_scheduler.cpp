@@ -52,6 +52,15 @@ std::string format_status(const ProgressFigures& f, double views_per_s, std::siz
   return buf;
 }
 
+/// The pose evaluated at exactly `position` in the view's last round, if any.
+template <class State>
+const ViewPose* known_pose(const State& view, const Vec3d& position) {
+  for (const ViewPose& p : view.known) {
+    if (p.position == position) return &p;
+  }
+  return nullptr;
+}
+
 /// Moves p straight up (then down) to the first safe altitude within the airspace bounds.
 bool lift_into_airspace(const Airspace& airspace, Vec3d& p) {
   if (airspace.is_safe(p)) return true;
@@ -178,8 +187,14 @@ double ViewScheduler::relaxed_spacing() const {
   return options_.relaxed_spacing_m > 0.0 ? options_.relaxed_spacing_m : 0.5 * problem_.max_view_distance_m;
 }
 
+bool ViewScheduler::keeps_known_orientations() const {
+  return options_.reevaluated_orientation == ReevaluatedOrientation::Keep ||
+         (options_.reevaluated_orientation == ReevaluatedOrientation::Auto && problem_.backend->prefers_wide_batches());
+}
+
 double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round) {
   Backend& backend = *problem_.backend;
+  const bool keep_known = keeps_known_orientations();
   const Airspace& airspace = *problem_.airspace;
   const double objective_before = backend.objective();
 
@@ -197,6 +212,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     std::vector<Vec3d> asked;
     std::vector<CandidateCost> costs;
     std::vector<std::ptrdiff_t> query_of;  ///< index into the batch, -1 if outside the airspace
+    std::vector<ViewPose> evaluated;       ///< this round's evaluated poses (keep_known_orientations)
   };
   std::vector<Slot> slots(set.size());
   for (std::size_t k = 0; k < set.size(); ++k) {
@@ -236,6 +252,10 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
       const CandidateResult& r = results[static_cast<std::size_t>(s.query_of[i])];
       const double cost = penalised(r.delta_objective, s.costs[i].clearance);
       s.costs[i].cost = cost;
+      if (keep_known) {
+        s.evaluated.push_back(r.pose);
+        s.evaluated.back().position = s.asked[i];
+      }
       if (r.delta_objective < s.current_delta && cost < s.current_cost && cost < s.best_cost) {
         s.has_best = true;
         s.best = r.pose;
@@ -282,6 +302,11 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
           q.position = s.asked[i];
           q.search_orientation = true;
           q.moving_view = s.id;  // judged against every other view in place
+          if (const ViewPose* known = known_pose(views_[s.id], s.asked[i])) {
+            q.search_orientation = false;
+            q.yaw_deg = known->yaw_deg;
+            q.pitch_deg = known->pitch_deg;
+          }
           queries.push_back(q);
         } else {
           s.query_of.push_back(-1);
@@ -313,7 +338,8 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
   RoundRecord record;
   record.set = set;
   record.objective_before = objective_before;
-  for (const Slot& s : slots) {
+  for (Slot& s : slots) {
+    if (keep_known) views_[s.id].known = std::move(s.evaluated);
     views_[s.id].search->round_finished((s.has_best ? s.best : s.current).position, s.has_best);
     ++views_[s.id].times_optimized;
     if (s.has_best) {
@@ -545,6 +571,7 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
   result.details["wall_time_s"] = elapsed();
   result.details["views_per_second"] = elapsed() > 0 ? iteration / elapsed() : 0.0;
   result.details["independence"] = relaxed_spacing() < 0.0 ? "exact" : "relaxed";
+  result.details["reevaluated_orientation"] = keeps_known_orientations() ? "keep" : "search";
   if (relaxed_spacing() >= 0.0) result.details["relaxed_spacing_m"] = relaxed_spacing();
   result.details["time_s"] = {{"select_sets", times_.select},       {"strategy_and_airspace", times_.search},
                               {"evaluate_candidates", times_.evaluate}, {"move_views", times_.move},

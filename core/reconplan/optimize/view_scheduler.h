@@ -46,6 +46,7 @@
 namespace reconplan {
 
 enum class Independence { Auto, Exact, Relaxed };
+enum class ReevaluatedOrientation { Auto, Search, Keep };
 
 struct ViewSchedulerOptions {
   std::uint64_t max_iterations = 0;     ///< views optimized; 0 = no limit
@@ -57,6 +58,11 @@ struct ViewSchedulerOptions {
   std::uint64_t max_views_per_set = 0;  ///< 0 = as many as are independent
   Independence independence = Independence::Auto;
   double relaxed_spacing_m = 0.0;       ///< least distance within a relaxed set; 0 = d_max / 2
+  /// Keep: points the view's previous round evaluated (the simplex vertices, asked again for
+  /// their re-evaluation) keep the orientation found then instead of searching it again (their ΔO
+  /// is still exact for that pose, at the cost of one frustum instead of a search). Search: the
+  /// orientation is searched again. Auto: keep on backends that prefer wide batches (cuda).
+  ReevaluatedOrientation reevaluated_orientation = ReevaluatedOrientation::Auto;
   double progress_interval_s = 5.0;     ///< progress line interval (non-terminal)
   // View count adaptation (§6.6).
   bool adapt_view_count = false;
@@ -99,12 +105,15 @@ class ViewScheduler {
  private:
   struct ViewState {
     std::unique_ptr<ViewSearch> search;
+    std::vector<ViewPose> known;  ///< poses evaluated in the view's last round (keep_known_orientations)
     std::uint64_t times_optimized = 0;
     bool removed = false;
   };
   std::vector<std::uint32_t> select_independent_set(std::uint64_t round);
   /// The least distance between two views of a set, or a negative value for exact independence.
   double relaxed_spacing() const;
+  /// Whether re-evaluated points keep their orientation (the option with `auto` resolved).
+  bool keeps_known_orientations() const;
   /// Returns the decrease of O (≥ 0).
   double optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round);
   /// Returns the change of the view count (adds and removes).

@@ -38,6 +38,10 @@ void add_view_scheduler_parameters(ParameterSchema& s) {
                 "relaxed_spacing_m apart: wide GPU batches), auto (relaxed on backends that prefer wide batches)");
   s.real("relaxed_spacing_m", 0.0).min(0).with_unit("m")
       .describe("least distance between views of a relaxed set; 0 = half the heuristic's d_max");
+  s.text("reevaluated_orientation", "auto").one_of({"auto", "search", "keep"})
+      .describe("a point evaluated in the view's previous round (a simplex vertex) is re-evaluated with its "
+                "orientation searched again (search) or with the orientation found then (keep: one frustum "
+                "instead of a search); auto: keep on backends that prefer wide batches (cuda)");
   s.boolean("adapt_view_count", false)
       .describe("remove negligible views and add views where samples stay below h_max (§6.6)");
   s.real("target_fraction", 0.95).range(0, 1)
@@ -65,6 +69,10 @@ ViewSchedulerOptions view_scheduler_options(const ParameterSet& p) {
                    : independence == "relaxed" ? Independence::Relaxed
                                                : Independence::Auto;
   o.relaxed_spacing_m = p.get_real("relaxed_spacing_m");
+  const std::string reevaluated = p.get_string("reevaluated_orientation");
+  o.reevaluated_orientation = reevaluated == "keep"     ? ReevaluatedOrientation::Keep
+                              : reevaluated == "search" ? ReevaluatedOrientation::Search
+                                                        : ReevaluatedOrientation::Auto;
   o.adapt_view_count = p.get_bool("adapt_view_count");
   o.target_fraction = p.get_real("target_fraction");
   o.max_views = static_cast<std::uint64_t>(p.get_int("max_views"));

@@ -17,6 +17,7 @@
 // |                        |      |          | convergence_window, convergence_threshold,             |
 // |                        |      |          | boundary_margin_m, boundary_penalty, max_views_per_set,|
 // |                        |      |          | independence, relaxed_spacing_m,                       |
+// |                        |      |          | reevaluated_orientation,                               |
 // |                        |      |          | adapt_view_count, target_fraction, max_views,          |
 // |                        |      |          | removal_threshold, adapt_interval, add_candidates,     |
 // |                        |      |          | add_standoff_fraction                                  |

@@ -28,6 +28,10 @@
 // |                        |      |         | samples), relaxed (≥ relaxed_spacing_m apart, judged in |
 // |                        |      |         | place: wide GPU batches), auto (relaxed on cuda)        |
 // | relaxed_spacing_m      | real | 0       | least distance in a relaxed set; 0 = d_max / 2          |
+// | reevaluated_orientation| text | auto    | vertices asked again keep the orientation found in the  |
+// |                        |      |         | last round (keep) or search it again (search); auto:    |
+// |                        |      |         | keep on cuda (goth1, H100: converged 7.2 s, O 115.6,    |
+// |                        |      |         | against 7.9 s, O 126.3 with search)                     |
 // | adapt_view_count       | bool | false   | remove negligible / add needed views (§6.6)             |
 // | target_fraction        | real | 0.95    | adaptation target: fraction of samples with h ≥ h_max   |
 // | max_views              | int  | 0       | view budget of the adaptation; 0 = 2 × initial count    |

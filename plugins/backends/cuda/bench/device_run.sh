@@ -9,6 +9,7 @@
 #   plan-cuda  reconplan plan -c configs/paper-goth1.yaml (the paper's goth1 setting) on the cuda
 #              backend until converged (at most 60 s), sampling GPU utilisation every 0.2 s;
 #              time per stage and the backend's counters (device memory peak) in summary.json
+#   plan-keep  the same with optimizer.reevaluated_orientation=keep (and once more with time_kernels)
 #   plan-profile the same with backend.time_kernels: GPU time per phase (CUDA events)
 #   plan-nospec the same for 30 s without speculative simplex trials (docs/gpu.md), for comparison
 #   plan-cpu   the paper-goth1 plan on the cpu backend (all CPU cores) for 120 s, as the reference
@@ -74,6 +75,9 @@ for step in "$@"; do
       awk -F', ' '{ gsub(/ %/, "", $2); gsub(/ MiB/, "", $3); if ($2 + 0 > 0) { n++; u += $2 }; if ($3 + 0 > m) m = $3 + 0 }
         END { printf "  GPU utilisation while busy: mean %.0f %% over %d samples (0.2 s); memory used peak %d MiB\n", n ? u / n : 0, n, m }' \
         "$logs/gpu_util.csv" | tee -a "$out/summaries.txt" ;;
+    plan-keep)  # the default plan with re-evaluated vertices keeping their orientation
+      plan plan_keep 60 --set optimizer.reevaluated_orientation=keep
+      plan plan_keep_profile 60 --set optimizer.reevaluated_orientation=keep --set backend.time_kernels=true ;;
     plan-profile)  # the default plan with the GPU time of every phase (backend.time_kernels)
       plan plan_profile 60 --set backend.time_kernels=true ;;
     plan-nospec)
