@@ -186,7 +186,7 @@ TEST(ViewScheduler, ConvergenceOfWideRoundsIsJudgedOverTwoRoundsWhereORoseNot) {
   }
 }
 
-// keep_known_orientations re-evaluates the simplex vertices with the orientation found in the
+// reevaluated_orientation = keep re-evaluates the simplex vertices with the orientation found in the
 // previous round: on the analytic backend (whose ΔO ignores the orientation) the run is the same,
 // with a fraction of the orientation searches.
 TEST(ViewScheduler, KeptOrientationsReevaluateVerticesWithoutASearch) {

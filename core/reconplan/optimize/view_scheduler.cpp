@@ -212,7 +212,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     std::vector<Vec3d> asked;
     std::vector<CandidateCost> costs;
     std::vector<std::ptrdiff_t> query_of;  ///< index into the batch, -1 if outside the airspace
-    std::vector<ViewPose> evaluated;       ///< this round's evaluated poses (keep_known_orientations)
+    std::vector<ViewPose> evaluated;       ///< this round's evaluated poses (kept orientations)
   };
   std::vector<Slot> slots(set.size());
   for (std::size_t k = 0; k < set.size(); ++k) {
@@ -302,7 +302,8 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
           q.position = s.asked[i];
           q.search_orientation = true;
           q.moving_view = s.id;  // judged against every other view in place
-          if (const ViewPose* known = known_pose(views_[s.id], s.asked[i])) {
+          const ViewPose* known = keep_known ? known_pose(views_[s.id], s.asked[i]) : nullptr;
+          if (known) {
             q.search_orientation = false;
             q.yaw_deg = known->yaw_deg;
             q.pitch_deg = known->pitch_deg;

@@ -105,7 +105,7 @@ class ViewScheduler {
  private:
   struct ViewState {
     std::unique_ptr<ViewSearch> search;
-    std::vector<ViewPose> known;  ///< poses evaluated in the view's last round (keep_known_orientations)
+    std::vector<ViewPose> known;  ///< poses evaluated in the view's last round (kept orientations)
     std::uint64_t times_optimized = 0;
     bool removed = false;
   };

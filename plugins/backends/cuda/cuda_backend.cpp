@@ -196,6 +196,11 @@ struct DeviceState {
   }
   ObservationListsView lists_view() { return lists().view(); }
   void sync(const char* what) { profile.sync(stream, what); }
+  /// Adds the wall time since t0 to the view updates' statistics.
+  void charge_update(std::chrono::steady_clock::time_point t0) {
+    update_ns += static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+  }
   std::uint32_t read_counter(int i, const char* what) {
     std::uint32_t v = 0;
     check_cuda(cudaMemcpyAsync(&v, counters.data() + i, sizeof v, cudaMemcpyDeviceToHost, stream), what);
@@ -494,8 +499,7 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   remove_rays(ids);
   refresh();
   device_->deactivations += ids.size();
-  device_->update_ns +=
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  device_->charge_update(t0);
 }
 
 void CudaBackend::move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
@@ -511,8 +515,7 @@ void CudaBackend::move_views(std::span<const std::uint32_t> ids, std::span<const
   add_rays(ids);  // refreshes once for both changes
   device_->deactivations += ids.size();
   device_->activations += ids.size();
-  device_->update_ns +=
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  device_->charge_update(t0);
 }
 
 void CudaBackend::remove_rays(std::span<const std::uint32_t> ids) {
@@ -550,8 +553,7 @@ void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<c
   for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
   add_rays(ids);
   device_->activations += ids.size();
-  device_->update_ns +=
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  device_->charge_update(t0);
 }
 
 void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
@@ -608,8 +610,8 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
   {
     auto phase = d.profile.phase(d.stream, "marking open clusters");
     d.open_clusters.reserve_discard(std::max<std::uint32_t>(d.scene->samples().num_clusters, 1), "open clusters");
-  launch_mark_open_clusters(d.scene->samples(), d.h.data(), rules.h_max, rules.opened_by_moving,
-                            d.open_clusters.data(), d.stream);
+    launch_mark_open_clusters(d.scene->samples(), d.h.data(), rules.h_max, rules.opened_by_moving,
+                              d.open_clusters.data(), d.stream);
   }
   rules.open_clusters = d.open_clusters.data();
   d.candidates.upload_async(cands, d.stream, "candidates");

@@ -32,7 +32,10 @@ class SyncProfile {
     timer_.collect();
   }
   /// Times the device work launched on `stream` in its scope as "call: what" (when enabled).
-  KernelTimer::Phase phase(cudaStream_t stream, const char* what) { return {timer_, stream, context_ + what}; }
+  KernelTimer::Phase phase(cudaStream_t stream, const char* what) {
+    // (The label is built only when timing is on: phases sit on the per-call hot path.)
+    return {timer_, stream, timer_.enabled() ? context_ + what : std::string()};
+  }
   void enable_kernel_timing(bool on) { timer_.enable(on); }
   nlohmann::json kernel_times() const { return timer_.to_json(); }
   /// A backend call begins: its steps are reported as "call: step", and the caller's host time
