@@ -10,6 +10,17 @@ find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(ompl REQUIRED)
+# OMPL's config names its Boost libraries by absolute path without checking them; a missing one
+# would surface only at link time as "No rule to make target". Say which package provides it.
+foreach(ompl_dependency IN LISTS OMPL_LIBRARIES)
+  if(IS_ABSOLUTE "${ompl_dependency}" AND NOT EXISTS "${ompl_dependency}")
+    get_filename_component(ompl_dependency_name "${ompl_dependency}" NAME_WE)
+    string(REPLACE "_" "-" ompl_dependency_package "${ompl_dependency_name}")
+    message(FATAL_ERROR "OMPL needs ${ompl_dependency}, which is not installed. "
+      "Install it with: sudo apt-get install ${ompl_dependency_package}-dev "
+      "(or run scripts/install-deps.sh)")
+  endif()
+endforeach()
 if(RECONPLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -17,6 +17,9 @@ packages=(
   libembree-dev                    # embree 3: the cpu backend's ray casting
   libnlopt-cxx-dev                 # NLopt: optimizer plugins
   libompl-dev                      # OMPL: collision-free tour legs and trajectories
+  # OMPL's CMake config links these Boost libraries by their unversioned .so, which libompl-dev
+  # does not pull in under --no-install-recommends (a fresh machine fails at link time without).
+  libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   libcgal-dev                      # CGAL: proxy geometry
   libgdal-dev libgeographiclib-dev # GDAL, GeographicLib: rasters and geodetic mission export
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
