@@ -1,5 +1,5 @@
-// CityJSON: with and without `transform`, LoD selection, holes, reference systems, the shared
-// samples, and models without buildings.
+// CityJSON: with and without `transform`, LoD selection, holes, reference systems, the two real
+// samples in tests/data/cityjson, and models without buildings.
 #include <gtest/gtest.h>
 
 #include "reconplan/proxy/cityjson_reader.h"
@@ -118,13 +118,13 @@ TEST(CityJson, ModelsWithoutBuildingsAreRejected) {
   EXPECT_THROW(read_cityjson(dir.write("index.json", bad_index)), InputError);
 }
 
-std::filesystem::path shared_sample(const std::string& name) {
-  return std::filesystem::path(RECONPLAN_SOURCE_DIR) / ".." / "shared" / "data" / "cityjson" / name;
+std::filesystem::path sample_file(const std::string& name) {
+  return std::filesystem::path(RECONPLAN_SOURCE_DIR) / "tests" / "data" / "cityjson" / name;
 }
 
 TEST(CityJson, ReadsTheSharedRotterdamSample) {
-  const auto path = shared_sample("rotterdam_subset.json");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample not found: " << path;
+  const auto path = sample_file("rotterdam_subset.json");
+  ASSERT_TRUE(std::filesystem::exists(path)) << "the test data is part of the repository: " << path;
   const CityModel m = read_cityjson(path);
   EXPECT_EQ(m.version, "2.0");
   EXPECT_EQ(m.buildings, 16u);
@@ -137,8 +137,8 @@ TEST(CityJson, ReadsTheSharedRotterdamSample) {
 }
 
 TEST(CityJson, BuildsAProxyFromTheSharedDenHaagSample) {
-  const auto path = shared_sample("denhaag_subset.city.json");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample not found: " << path;
+  const auto path = sample_file("denhaag_subset.city.json");
+  ASSERT_TRUE(std::filesystem::exists(path)) << "the test data is part of the repository: " << path;
   ProxyOptions o;
   o.source = ProxySource::CityJson;
   o.path = path;
