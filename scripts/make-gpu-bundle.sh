@@ -10,11 +10,13 @@
 # their dependencies, libstdc++), found with ldd. Only glibc and the NVIDIA driver stay with the
 # target system. Every ELF file gets a relative run path ($ORIGIN), so the tree runs from anywhere.
 #
-# Usage: scripts/make-gpu-bundle.sh [--build-dir DIR] [--dist-dir DIR] [--jobs N] [--no-build]
-#   --build-dir  build tree to configure and build (default: build-gpu-bundle)
-#   --dist-dir   where the tree and the tarball go (default: dist)
-#   --jobs       parallel build jobs (default: nproc)
-#   --no-build   package an existing build tree as it is
+# Usage: scripts/make-gpu-bundle.sh [--build-dir DIR] [--dist-dir DIR] [--jobs N] [--no-build] [--with-checks]
+#   --build-dir    build tree to configure and build (default: build-gpu-bundle)
+#   --dist-dir     where the tree and the tarball go (default: dist)
+#   --jobs         parallel build jobs (default: nproc)
+#   --no-build     package an existing build tree as it is
+#   --with-checks  also bundle the GPU checks: bin/test_backend_cuda (CPU/GPU parity) and
+#                  share/reconplan/bench/device_run.sh with its summary script (builds the tests)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -22,13 +24,15 @@ build_dir=build-gpu-bundle
 dist_dir=dist
 jobs=$(nproc)
 do_build=1
+with_checks=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir=$2; shift 2 ;;
     --dist-dir) dist_dir=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --no-build) do_build=0; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --with-checks) with_checks=1; shift ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "make-gpu-bundle: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,7 +51,9 @@ nvcc=${CUDACXX:-}
 [ -n "$nvcc" ] || { echo "make-gpu-bundle: nvcc not found (install the CUDA toolkit or set CUDACXX)" >&2; exit 1; }
 
 if [ "$do_build" = 1 ]; then
-  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=OFF \
+  tests=OFF
+  [ "$with_checks" = 1 ] && tests=ON
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=$tests \
         -DCMAKE_CUDA_COMPILER="$nvcc" "-DCMAKE_CUDA_ARCHITECTURES=90-real;75-virtual"
   cmake --build "$build_dir" -j"$jobs"
 fi
@@ -65,6 +71,15 @@ cmake --install "$build_dir" --prefix "$tree" >/dev/null
 # The install tree must hold the cuda plugin: it is the point of this bundle.
 [ -f "$tree/lib/reconplan/plugins/reconplan_backend_cuda.so" ] ||
   { echo "make-gpu-bundle: the install tree has no lib/reconplan/plugins/reconplan_backend_cuda.so" >&2; exit 1; }
+
+# The GPU checks: the parity tests find the cpu and smith2018 plugins from bin/ as reconplan does.
+if [ "$with_checks" = 1 ]; then
+  [ -x "$build_dir/bin/test_backend_cuda" ] ||
+    { echo "make-gpu-bundle: --with-checks needs $build_dir/bin/test_backend_cuda (configure with RECONPLAN_BUILD_TESTS=ON, or drop --no-build)" >&2; exit 1; }
+  cp "$build_dir/bin/test_backend_cuda" "$tree/bin/"
+  mkdir -p "$tree/share/reconplan/bench"
+  cp plugins/backends/cuda/bench/device_run.sh plugins/backends/cuda/bench/summarize_plan.py "$tree/share/reconplan/bench/"
+fi
 
 # Libraries that stay with the target system: glibc's and the NVIDIA driver's.
 is_system() {

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# The test suite is scripts/test.sh's job: not building it here saves a newcomer minutes.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=OFF
 cmake --build build -j"$(nproc)"
 ./build/bin/reconplan plan -c configs/default.yaml

@@ -106,7 +106,9 @@ TEST_F(ConfigFiles, FileWithoutBaseExtendsTheEmbeddedDefault) {
   EXPECT_EQ(config.at("seed").location().str(), file.string() + ":1:7");
   for (const auto& key : defaults.keys()) {
     EXPECT_TRUE(config.has(key)) << key;
-    if (key != "seed") EXPECT_EQ(config.at(key).to_json(), defaults.at(key).to_json()) << key;
+    if (key != "seed") {
+      EXPECT_EQ(config.at(key).to_json(), defaults.at(key).to_json()) << key;
+    }
   }
 }
 

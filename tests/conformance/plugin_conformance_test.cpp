@@ -87,7 +87,9 @@ TEST_P(PluginConformance, ManifestAndSchemaAreWellFormed) {
     SCOPED_TRACE(owner() + " parameter '" + spec.name + "'");
     EXPECT_TRUE(is_snake_case(spec.name)) << "parameter names are snake_case";
     EXPECT_FALSE(spec.doc.empty()) << "every parameter needs a one-line doc (ParamSpec::describe)";
-    if (spec.min_value && spec.max_value) EXPECT_LE(*spec.min_value, *spec.max_value);
+    if (spec.min_value && spec.max_value) {
+      EXPECT_LE(*spec.min_value, *spec.max_value);
+    }
     if (!spec.choices.empty()) {
       EXPECT_EQ(spec.type, reconplan::ParamType::String) << "choices are for strings";
     }

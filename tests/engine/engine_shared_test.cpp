@@ -79,7 +79,7 @@ TEST(SampleGrid, BallQueryFindsExactlyTheSamplesInRange) {
   std::vector<std::uint32_t> ids = grid.sorted_ids();
   std::sort(ids.begin(), ids.end());
   for (std::uint32_t i = 0; i < ids.size(); ++i) ASSERT_EQ(ids[i], i);
-  for (const Vec3f c : {Vec3f(0, 0, 0), Vec3f(45, -40, 5), Vec3f(-70, 0, 0)}) {
+  for (const Vec3f& c : {Vec3f(0, 0, 0), Vec3f(45, -40, 5), Vec3f(-70, 0, 0)}) {
     std::vector<std::uint32_t> cells;
     grid.cells_in_ball(c, 20.0f, cells);
     std::size_t found = 0, expected = 0;

@@ -36,18 +36,31 @@ class AnalyticBackend final : public Backend {
     return s;
   }
 
+  /// Emulates a backend that sums in floating point: O carries noise of up to ±amplitude that
+  /// changes with every change of the state plus an error that grows by `drift` with each change
+  /// (incremental sums accumulate it), and every ΔO carries noise of up to ±amplitude.
+  void set_rounding_noise(double amplitude, double drift) {
+    noise_ = amplitude;
+    drift_ = drift;
+  }
+  /// O without the emulated noise.
+  double exact_objective() const {
+    refresh();
+    return objective_;
+  }
+
   void setup(const EngineScene&) override {}
   std::string description() const override { return "analytic test backend"; }
 
   void set_views(std::span<const ViewPose> views) override {
     poses_.assign(views.begin(), views.end());
     active_.assign(views.size(), true);
-    dirty_ = true;
+    mark_changed();
   }
   std::uint32_t add_view(const ViewPose& pose) override {
     poses_.push_back(pose);
     active_.push_back(true);
-    dirty_ = true;
+    mark_changed();
     return static_cast<std::uint32_t>(poses_.size() - 1);
   }
   std::size_t num_views() const override { return poses_.size(); }
@@ -55,14 +68,14 @@ class AnalyticBackend final : public Backend {
   bool is_active(std::uint32_t id) const override { return active_.at(id); }
   void deactivate_views(std::span<const std::uint32_t> ids) override {
     for (auto id : ids) active_.at(id) = false;
-    dirty_ = true;
+    mark_changed();
   }
   void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override {
     for (std::size_t k = 0; k < ids.size(); ++k) {
       poses_.at(ids[k]) = poses[k];
       active_.at(ids[k]) = true;
     }
-    dirty_ = true;
+    mark_changed();
   }
 
   void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override {
@@ -93,7 +106,7 @@ class AnalyticBackend final : public Backend {
         const double extra = scale_ * w_new * sum_w;
         delta += sample_cost(float(h + extra), n + 1, params_) - sample_cost(float(h), n, params_);
       }
-      r.delta_objective = delta;
+      r.delta_objective = delta + noise(batches_ * 7919 + k);
       r.visible_samples = visible;
     }
   }
@@ -101,16 +114,15 @@ class AnalyticBackend final : public Backend {
   double removal_delta(std::uint32_t id) override {
     const double with = objective();
     active_.at(id) = false;
-    dirty_ = true;
+    mark_changed();
     const double without = objective();
     active_.at(id) = true;
-    dirty_ = true;
+    mark_changed();
     return without - with;
   }
 
   double objective() const override {
-    refresh();
-    return objective_;
+    return exact_objective() + noise(changes_) + drift_ * static_cast<double>(changes_);
   }
   EngineFigures figures() const override {
     refresh();
@@ -147,6 +159,18 @@ class AnalyticBackend final : public Backend {
     const double d = (p - x).norm();
     return d < d_max_ ? 1.0 - d / d_max_ : 0.0;
   }
+  void mark_changed() {
+    dirty_ = true;
+    ++changes_;
+  }
+  /// A deterministic value in [−noise_, noise_] for `key` (a 64-bit mix).
+  double noise(std::uint64_t key) const {
+    if (noise_ == 0.0) return 0.0;
+    key = (key ^ (key >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    key = (key ^ (key >> 27)) * 0x94d049bb133111ebULL;
+    key ^= key >> 31;
+    return noise_ * (2.0 * static_cast<double>(key >> 11) * 0x1.0p-53 - 1.0);
+  }
   /// Recomputes h, Σw, counts and O from the active views after a change.
   void refresh() const {
     if (!dirty_) return;
@@ -182,6 +206,9 @@ class AnalyticBackend final : public Backend {
   std::uint64_t batches_ = 0;
   std::uint64_t searched_queries_ = 0;
   mutable bool dirty_ = true;
+  std::uint64_t changes_ = 0;
+  double noise_ = 0.0;
+  double drift_ = 0.0;
   mutable std::vector<float> h_;
   mutable std::vector<double> sum_w_;
   mutable std::vector<std::uint32_t> count_;

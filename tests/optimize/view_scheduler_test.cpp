@@ -186,6 +186,34 @@ TEST(ViewScheduler, ConvergenceOfWideRoundsIsJudgedOverTwoRoundsWhereORoseNot) {
   }
 }
 
+// Six views bunched in a corner of a 30 × 30 m ground that, spread out, they cover completely
+// (O = 0). The backend adds rounding noise of 1e-10 to O and to every ΔO and lets O's error grow
+// by 1e-11 with every update, as floating-point sums do: once only noise is left (views still
+// move, by noise), the run converges instead of going on until its iteration limit.
+TEST(ViewScheduler, ConvergesWhenOnlyRoundingNoiseIsLeft) {
+  test::AnalyticBackend backend(test::AnalyticBackend::ground_grid(30.0, 3.0), test::kTestDmax);
+  backend.set_rounding_noise(1e-10, 1e-11);
+  MinDistanceAirspace airspace(test::ground_mesh(0.0f, 30.0f), MinDistanceAirspaceOptions{});
+  OptimizationProblem problem;
+  problem.backend = &backend;
+  problem.airspace = &airspace;
+  problem.max_view_distance_m = test::kTestDmax;
+  problem.scene_bounds = Box3d(Vec3d(0, 0, 0), Vec3d(30, 30, 10));
+  problem.samples = &backend.samples();
+  for (double y : {2.0, 5.0}) {
+    for (double x : {2.0, 5.0, 8.0}) problem.initial_views.push_back(ViewPose{Vec3d(x, y, 12.0), 0.0, -90.0});
+  }
+  ViewSchedulerOptions o;
+  o.max_iterations = 20000;
+  ViewScheduler s(o, simplex());
+  s.setup(problem);
+  ASSERT_GT(backend.exact_objective(), 1.0);  // the far corner starts unseen
+  const auto result = s.solve(Termination());
+  EXPECT_EQ(result.termination_reason, "converged");
+  EXPECT_LT(result.iterations, o.max_iterations);
+  EXPECT_LT(backend.exact_objective(), 1e-6);  // converged at the optimum, not before it
+}
+
 // reevaluated_orientation = keep re-evaluates the simplex vertices with the orientation found in the
 // previous round: on the analytic backend (whose ΔO ignores the orientation) the run is the same,
 // with a fraction of the orientation searches.

@@ -119,7 +119,9 @@ TEST(Trajectory, YawIsInterpolatedTheShortWayRound) {
   bool between = false;
   for (const PathSample& s : t.flights[0].samples) {
     if (s.view >= 0) between = !between;
-    if (between && s.view < 0) EXPECT_TRUE(s.yaw_deg > 340.0 || s.yaw_deg < 20.0) << s.yaw_deg;
+    if (between && s.view < 0) {
+      EXPECT_TRUE(s.yaw_deg > 340.0 || s.yaw_deg < 20.0) << s.yaw_deg;
+    }
   }
 }
 

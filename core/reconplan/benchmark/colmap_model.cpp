@@ -37,7 +37,7 @@ void write_colmap_model(const std::filesystem::path& dir, const Camera& camera, 
   trajectory.flights.resize(1);
   trajectory.flights[0].views.resize(all.size());
   std::iota(trajectory.flights[0].views.begin(), trajectory.flights[0].views.end(), 0u);
-  const MissionContext context{all, trajectory, camera};
+  const MissionContext context{.views = all, .trajectory = trajectory, .camera = camera};
   const std::string images = colmap_images_txt(context, ".png");  // the rendered images are PNG files
   write_text(dir / "cameras.txt", colmap_cameras_txt(camera));
   write_text(dir / "images.txt", images);

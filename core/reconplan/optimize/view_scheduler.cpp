@@ -21,6 +21,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// O is a running sum over many samples: after thousands of incremental updates a backend that
+/// sums in floating point carries rounding noise (the cpu backend's O of a fully covered town ends
+/// at ~1e-10, not 0). Gains within this share of the initial O count as zero when judging
+/// convergence; without it such a run chases noise until its time limit.
+constexpr double kObjectiveNoiseShare = 1e-9;
+
 /// Adds the wall time of its scope to `sink` (seconds).
 class ScopedTimer {
  public:
@@ -500,6 +506,7 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
 
   std::uint64_t iteration = 0, round = 0, adaptation = 0, next_record = record_every, next_adapt = adapt_every;
   std::uint64_t window_start = 0;  // convergence is judged only over iterations after this
+  const double noise_floor = kObjectiveNoiseShare * std::abs(backend.objective());
   std::deque<std::pair<std::uint64_t, double>> gains;  // (iteration after the round, gain)
   double window_gain = 0.0;
   std::size_t set_size_sum = 0;
@@ -541,10 +548,11 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
       next_adapt = iteration + adapt_every;
     }
     // The window holds at least two rounds (with wide relaxed sets one round can exceed K
-    // iterations), and a window over which O rose is not converged: relaxed rounds move views
-    // together and may overshoot, and the following rounds repair it.
-    if (iteration - window_start >= options_.convergence_window && gains.size() >= 2 && window_gain >= 0.0 &&
-        window_gain <= options_.convergence_threshold * std::abs(backend.objective())) {
+    // iterations), and a window over which O rose (beyond rounding noise) is not converged:
+    // relaxed rounds move views together and may overshoot, and the following rounds repair it.
+    if (iteration - window_start >= options_.convergence_window && gains.size() >= 2 &&
+        window_gain >= -noise_floor &&
+        window_gain <= std::max(options_.convergence_threshold * std::abs(backend.objective()), noise_floor)) {
       // Converged; an adaptation that still changes the view count restarts the window.
       if (options_.adapt_view_count && adapt_view_count(adaptation++, adaptations) > 0) {
         window_start = iteration;

@@ -79,7 +79,9 @@ class Baselines : public ::testing::Test {
     for (const ViewPose& v : result.views) EXPECT_TRUE(airspace_->is_safe(v.position)) << name;
     EXPECT_EQ(session_->backend->figures().num_active_views, result.views.size()) << name;
     EXPECT_FALSE(result.history.empty()) << name;
-    if (!result.history.empty()) EXPECT_NEAR(result.history.back().objective, session_->backend->objective(), 1e-6);
+    if (!result.history.empty()) {
+      EXPECT_NEAR(result.history.back().objective, session_->backend->objective(), 1e-6);
+    }
     return result;
   }
 

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The cuda backend's checks and figures on a GPU machine, from an unpacked GPU bundle
-# (scripts/make-gpu-bundle.sh, docs/gpu.md). Not a test: it prints and saves what it measures.
+# (scripts/make-gpu-bundle.sh --with-checks, docs/gpu.md). Not a test: it prints and saves what it
+# measures.
 #
-# Usage: device_run.sh BUNDLE_DIR OUT_DIR STEPS...
-#   tests      the plugin's GoogleTest binary (bin/test_backend_cuda, copied into the bundle)
+# Usage: share/reconplan/bench/device_run.sh BUNDLE_DIR OUT_DIR STEPS...
+#   tests      the plugin's GoogleTest binary (bin/test_backend_cuda: CPU/GPU parity)
 #   rays       reconplan_cuda_ray_bench: brute-force check, then rays/s on a ~1M-triangle city
 #   engine     reconplan bench-engine on goth1-dense (~1M triangles) for cuda and for cpu
 #   plan-cuda  reconplan plan -c configs/paper-goth1.yaml (the paper's goth1 setting) on the cuda
@@ -21,6 +22,7 @@
 #              (where the optimize stage's time goes: scheduler activities and device syncs)
 #   nsys       a 15-s relaxed plan under Nsight Systems, kernel and API summaries (if nsys exists)
 set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)  # summarize_plan.py lies beside this script
 bundle=$1
 out=$2
 shift 2
@@ -44,7 +46,7 @@ run() {  # run NAME TIMEOUT_S CMD...: output to $logs/NAME.log, status and wall 
   tee -a "$out/run.log"
 summarize() {  # summarize NAME: the optimize stage of /tmp/NAME/summary.json
   if command -v python3 >/dev/null; then
-    python3 "$bundle/summarize_plan.py" "/tmp/$1/summary.json" "$1" | tee -a "$out/summaries.txt"
+    python3 "$here/summarize_plan.py" "/tmp/$1/summary.json" "$1" | tee -a "$out/summaries.txt"
   fi
 }
 plan() {  # plan NAME MAX_TIME_S [--set ...]: the paper-goth1 plan on cuda
@@ -57,6 +59,10 @@ plan() {  # plan NAME MAX_TIME_S [--set ...]: the paper-goth1 plan on cuda
 for step in "$@"; do
   case "$step" in
     tests)
+      if [ ! -x "$bundle/bin/test_backend_cuda" ]; then
+        echo "tests: $bundle/bin/test_backend_cuda is missing: make the bundle with --with-checks" | tee -a "$out/run.log"
+        continue
+      fi
       run tests 240 "$bundle/bin/test_backend_cuda" --gtest_color=no
       cp "$logs/tests.log" "$out/tests.log"
       grep -E "^\[  (PASSED|FAILED|SKIPPED) |^O: |^candidates: " "$logs/tests.log"
