@@ -24,7 +24,7 @@ struct MissionContext {
   const Trajectory& trajectory;
   Camera camera;
   const EnuConverter* geodetic = nullptr;  ///< null: ENU only
-  std::optional<Box3d> geofence;            ///< the airspace bounds (ENU), if known
+  std::optional<Box3d> geofence{};          ///< the airspace bounds (ENU), if known
   double max_speed_mps = 5.0;
   double hold_s = 0.0;
 };
