@@ -14,6 +14,7 @@
 
 #include "reconplan/engine/backend.h"
 #include "reconplan/geometry/samples.h"
+#include "reconplan/optimize/rng_streams.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan::test {
@@ -163,13 +164,10 @@ class AnalyticBackend final : public Backend {
     dirty_ = true;
     ++changes_;
   }
-  /// A deterministic value in [−noise_, noise_] for `key` (a 64-bit mix).
+  /// A deterministic value in [−noise_, noise_] for `key`.
   double noise(std::uint64_t key) const {
     if (noise_ == 0.0) return 0.0;
-    key = (key ^ (key >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    key = (key ^ (key >> 27)) * 0x94d049bb133111ebULL;
-    key ^= key >> 31;
-    return noise_ * (2.0 * static_cast<double>(key >> 11) * 0x1.0p-53 - 1.0);
+    return noise_ * (2.0 * static_cast<double>(mix_bits(key) >> 11) * 0x1.0p-53 - 1.0);
   }
   /// Recomputes h, Σw, counts and O from the active views after a change.
   void refresh() const {

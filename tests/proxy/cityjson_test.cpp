@@ -122,7 +122,7 @@ std::filesystem::path sample_file(const std::string& name) {
   return std::filesystem::path(RECONPLAN_SOURCE_DIR) / "tests" / "data" / "cityjson" / name;
 }
 
-TEST(CityJson, ReadsTheSharedRotterdamSample) {
+TEST(CityJson, ReadsTheRotterdamSample) {
   const auto path = sample_file("rotterdam_subset.json");
   ASSERT_TRUE(std::filesystem::exists(path)) << "the test data is part of the repository: " << path;
   const CityModel m = read_cityjson(path);
@@ -136,7 +136,7 @@ TEST(CityJson, ReadsTheSharedRotterdamSample) {
   EXPECT_LT(bounding_box(m.mesh).max().head<2>().cwiseAbs().maxCoeff(), 500.f);
 }
 
-TEST(CityJson, BuildsAProxyFromTheSharedDenHaagSample) {
+TEST(CityJson, BuildsAProxyFromTheDenHaagSample) {
   const auto path = sample_file("denhaag_subset.city.json");
   ASSERT_TRUE(std::filesystem::exists(path)) << "the test data is part of the repository: " << path;
   ProxyOptions o;
