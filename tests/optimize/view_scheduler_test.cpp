@@ -1,5 +1,8 @@
 #include "reconplan/optimize/view_scheduler.h"
 
+#include <algorithm>
+#include <mutex>
+
 #include <gtest/gtest.h>
 
 #include "reconplan/config/config_node.h"
@@ -144,6 +147,57 @@ TEST(ViewScheduler, SameSeedSameResultWhateverTheThreadCount) {
   EXPECT_TRUE(test::same_views(a, run(7, 2)));
   EXPECT_TRUE(test::same_views(a, run(7, 1)));
   EXPECT_FALSE(test::same_views(a, run(8, 1)));
+}
+
+/// Records the points of every clearance query of the airspace it wraps (the scheduler asks from
+/// several threads).
+class RecordingAirspace final : public Airspace {
+ public:
+  explicit RecordingAirspace(const Airspace& inner) : inner_(inner) {}
+  bool is_safe(const Vec3d& p) const override { return inner_.is_safe(p); }
+  double clearance(const Vec3d& p) const override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      points_.push_back(p);
+    }
+    return inner_.clearance(p);
+  }
+  Box3d bounds() const override { return inner_.bounds(); }
+  double ground_height(const Vec2d& xy) const override { return inner_.ground_height(xy); }
+  std::string description() const override { return inner_.description(); }
+  std::vector<Vec3d> points() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return points_;
+  }
+
+ private:
+  const Airspace& inner_;
+  mutable std::mutex mutex_;
+  mutable std::vector<Vec3d> points_;
+};
+
+// The simplex vertices are asked for again every round, and the airspace does not change: their
+// clearance is measured once, not once per round (on a GPU plan the clearance queries were most
+// of the host's time).
+TEST(ViewScheduler, MeasuresTheClearanceOfEachPointOnce) {
+  AnalyticProblem p;
+  RecordingAirspace recording(*p.airspace);
+  p.problem.airspace = &recording;
+  ViewScheduler s(limited(300), simplex());
+  s.setup(p.problem);
+  const auto result = s.solve(Termination());
+  std::vector<Vec3d> points = recording.points();
+  const std::size_t measured = points.size();
+  auto lexicographic = [](const Vec3d& a, const Vec3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  std::sort(points.begin(), points.end(), lexicographic);
+  const auto repeated = measured - static_cast<std::size_t>(std::unique(points.begin(), points.end()) - points.begin());
+  EXPECT_EQ(repeated, 0u);
+  // Every round re-evaluates its views' four vertices: most evaluated points were measured before.
+  EXPECT_GT(measured, 0u);
+  EXPECT_LT(measured, result.candidate_evaluations / 2) << measured << " queries, " << result.candidate_evaluations
+                                                        << " evaluations";
 }
 
 TEST(ViewScheduler, StopsWhenTheGainOverTheWindowIsSmall) {

@@ -67,6 +67,19 @@ const ViewPose* known_pose(const State& view, const Vec3d& position) {
   return nullptr;
 }
 
+/// The clearance of p: from `known` (the view's last round) or `measured` (this round) where the
+/// point was asked before, else from the airspace; recorded in `measured` either way.
+double clearance_of(const Airspace& airspace, const std::vector<std::pair<Vec3d, double>>& known,
+                    std::vector<std::pair<Vec3d, double>>& measured, const Vec3d& p) {
+  if (!p.allFinite()) return 0.0;
+  auto same = [&](const std::pair<Vec3d, double>& e) { return e.first == p; };
+  if (auto hit = std::find_if(measured.begin(), measured.end(), same); hit != measured.end()) return hit->second;
+  const auto old = std::find_if(known.begin(), known.end(), same);
+  const double c = old != known.end() ? old->second : airspace.clearance(p);
+  measured.emplace_back(p, c);
+  return c;
+}
+
 /// Moves p straight up (then down) to the first safe altitude within the airspace bounds.
 bool lift_into_airspace(const Airspace& airspace, Vec3d& p) {
   if (airspace.is_safe(p)) return true;
@@ -219,6 +232,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     std::vector<CandidateCost> costs;
     std::vector<std::ptrdiff_t> query_of;  ///< index into the batch, -1 if outside the airspace
     std::vector<ViewPose> evaluated;       ///< this round's evaluated poses (kept orientations)
+    std::vector<std::pair<Vec3d, double>> clearances;  ///< this round's asked points
   };
   std::vector<Slot> slots(set.size());
   for (std::size_t k = 0; k < set.size(); ++k) {
@@ -246,7 +260,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     if (s.asked.empty()) { s.running = false; return; }
     s.costs.assign(s.asked.size(), CandidateCost{});
     for (std::size_t i = 0; i < s.asked.size(); ++i) {
-      s.costs[i].clearance = s.asked[i].allFinite() ? airspace.clearance(s.asked[i]) : 0.0;
+      s.costs[i].clearance = clearance_of(airspace, views_[s.id].clearances, s.clearances, s.asked[i]);
     }
   };
   std::vector<CandidateResult> results;
@@ -277,7 +291,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
   for_each_slot([&](Slot& s) {
     auto rng = derive_stream(problem_.seed, StreamPurpose::ViewRound, s.id, round);
     views_[s.id].search->begin_round(s.current.position, rng);
-    s.current_clearance = airspace.clearance(s.current.position);
+    s.current_clearance = clearance_of(airspace, views_[s.id].clearances, s.clearances, s.current.position);
     ask_next(s);
   });
 
@@ -347,6 +361,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
   record.objective_before = objective_before;
   for (Slot& s : slots) {
     if (keep_known) views_[s.id].known = std::move(s.evaluated);
+    views_[s.id].clearances = std::move(s.clearances);
     views_[s.id].search->round_finished((s.has_best ? s.best : s.current).position, s.has_best);
     ++views_[s.id].times_optimized;
     if (s.has_best) {

@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reconplan/config/parameters.h"
@@ -106,6 +107,9 @@ class ViewScheduler {
   struct ViewState {
     std::unique_ptr<ViewSearch> search;
     std::vector<ViewPose> known;  ///< poses evaluated in the view's last round (kept orientations)
+    /// The points the view's last round asked for, with their airspace clearance: the simplex
+    /// vertices are asked again every round, and the airspace does not change.
+    std::vector<std::pair<Vec3d, double>> clearances;
     std::uint64_t times_optimized = 0;
     bool removed = false;
   };
