@@ -58,26 +58,11 @@ std::string format_status(const ProgressFigures& f, double views_per_s, std::siz
   return buf;
 }
 
-/// The pose evaluated at exactly `position` in the view's last round, if any.
-template <class State>
-const ViewPose* known_pose(const State& view, const Vec3d& position) {
-  for (const ViewPose& p : view.known) {
-    if (p.position == position) return &p;
-  }
-  return nullptr;
-}
-
-/// The clearance of p: from `known` (the view's last round) or `measured` (this round) where the
-/// point was asked before, else from the airspace; recorded in `measured` either way.
-double clearance_of(const Airspace& airspace, const std::vector<std::pair<Vec3d, double>>& known,
-                    std::vector<std::pair<Vec3d, double>>& measured, const Vec3d& p) {
-  if (!p.allFinite()) return 0.0;
-  auto same = [&](const std::pair<Vec3d, double>& e) { return e.first == p; };
-  if (auto hit = std::find_if(measured.begin(), measured.end(), same); hit != measured.end()) return hit->second;
-  const auto old = std::find_if(known.begin(), known.end(), same);
-  const double c = old != known.end() ? old->second : airspace.clearance(p);
-  measured.emplace_back(p, c);
-  return c;
+/// The entry of `points` at exactly `position`, if any.
+template <class Point>
+Point* find_point(std::vector<Point>& points, const Vec3d& position) {
+  const auto it = std::find_if(points.begin(), points.end(), [&](const Point& p) { return p.position == position; });
+  return it != points.end() ? &*it : nullptr;
 }
 
 /// Moves p straight up (then down) to the first safe altitude within the airspace bounds.
@@ -231,8 +216,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     std::vector<Vec3d> asked;
     std::vector<CandidateCost> costs;
     std::vector<std::ptrdiff_t> query_of;  ///< index into the batch, -1 if outside the airspace
-    std::vector<ViewPose> evaluated;       ///< this round's evaluated poses (kept orientations)
-    std::vector<std::pair<Vec3d, double>> clearances;  ///< this round's asked points
+    std::vector<AskedPoint> points;        ///< this round's asked points (the view's next `known`)
   };
   std::vector<Slot> slots(set.size());
   for (std::size_t k = 0; k < set.size(); ++k) {
@@ -252,6 +236,17 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     }
     tbb::parallel_for(std::size_t{0}, slots.size(), [&](std::size_t k) { fn(slots[k]); });
   };
+  // The clearance of p, measured once: from this round's or the view's last round's points where
+  // it was asked before; p joins this round's points.
+  auto clearance_of = [&](Slot& s, const Vec3d& p) {
+    if (!p.allFinite()) return 0.0;
+    if (const AskedPoint* now = find_point(s.points, p)) return now->clearance;
+    const AskedPoint* before = find_point(views_[s.id].known, p);
+    AskedPoint& point = s.points.emplace_back();
+    point.position = p;
+    point.clearance = before ? before->clearance : airspace.clearance(p);
+    return point.clearance;
+  };
   // A slot's next points and their clearance.
   auto ask_next = [&](Slot& s) {
     s.asked.clear();
@@ -260,7 +255,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
     if (s.asked.empty()) { s.running = false; return; }
     s.costs.assign(s.asked.size(), CandidateCost{});
     for (std::size_t i = 0; i < s.asked.size(); ++i) {
-      s.costs[i].clearance = clearance_of(airspace, views_[s.id].clearances, s.clearances, s.asked[i]);
+      s.costs[i].clearance = clearance_of(s, s.asked[i]);
     }
   };
   std::vector<CandidateResult> results;
@@ -273,8 +268,12 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
       const double cost = penalised(r.delta_objective, s.costs[i].clearance);
       s.costs[i].cost = cost;
       if (keep_known) {
-        s.evaluated.push_back(r.pose);
-        s.evaluated.back().position = s.asked[i];
+        AskedPoint* point = find_point(s.points, s.asked[i]);  // (recorded by clearance_of)
+        if (!point->evaluated) {
+          point->evaluated = true;
+          point->pose = r.pose;
+          point->pose.position = s.asked[i];
+        }
       }
       if (r.delta_objective < s.current_delta && cost < s.current_cost && cost < s.best_cost) {
         s.has_best = true;
@@ -291,7 +290,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
   for_each_slot([&](Slot& s) {
     auto rng = derive_stream(problem_.seed, StreamPurpose::ViewRound, s.id, round);
     views_[s.id].search->begin_round(s.current.position, rng);
-    s.current_clearance = clearance_of(airspace, views_[s.id].clearances, s.clearances, s.current.position);
+    s.current_clearance = clearance_of(s, s.current.position);
     ask_next(s);
   });
 
@@ -322,11 +321,11 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
           q.position = s.asked[i];
           q.search_orientation = true;
           q.moving_view = s.id;  // judged against every other view in place
-          const ViewPose* known = keep_known ? known_pose(views_[s.id], s.asked[i]) : nullptr;
-          if (known) {
+          const AskedPoint* known = keep_known ? find_point(views_[s.id].known, s.asked[i]) : nullptr;
+          if (known && known->evaluated) {
             q.search_orientation = false;
-            q.yaw_deg = known->yaw_deg;
-            q.pitch_deg = known->pitch_deg;
+            q.yaw_deg = known->pose.yaw_deg;
+            q.pitch_deg = known->pose.pitch_deg;
           }
           queries.push_back(q);
         } else {
@@ -360,8 +359,7 @@ double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::u
   record.set = set;
   record.objective_before = objective_before;
   for (Slot& s : slots) {
-    if (keep_known) views_[s.id].known = std::move(s.evaluated);
-    views_[s.id].clearances = std::move(s.clearances);
+    views_[s.id].known = std::move(s.points);
     views_[s.id].search->round_finished((s.has_best ? s.best : s.current).position, s.has_best);
     ++views_[s.id].times_optimized;
     if (s.has_best) {

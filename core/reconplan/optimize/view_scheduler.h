@@ -36,7 +36,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "reconplan/config/parameters.h"
@@ -104,12 +103,17 @@ class ViewScheduler {
   const std::vector<RoundRecord>& rounds() const { return rounds_; }
 
  private:
+  /// A point a view's round asked for. The simplex vertices are asked again every round: their
+  /// clearance (the airspace does not change) and, with kept orientations, their pose carry over.
+  struct AskedPoint {
+    Vec3d position;
+    double clearance = 0.0;
+    bool evaluated = false;  ///< `pose` holds the pose evaluated there (first evaluation of the round)
+    ViewPose pose;
+  };
   struct ViewState {
     std::unique_ptr<ViewSearch> search;
-    std::vector<ViewPose> known;  ///< poses evaluated in the view's last round (kept orientations)
-    /// The points the view's last round asked for, with their airspace clearance: the simplex
-    /// vertices are asked again every round, and the airspace does not change.
-    std::vector<std::pair<Vec3d, double>> clearances;
+    std::vector<AskedPoint> known;  ///< the points of the view's last round
     std::uint64_t times_optimized = 0;
     bool removed = false;
   };
