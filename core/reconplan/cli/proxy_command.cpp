@@ -17,6 +17,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/cli/command.h"
+#include "reconplan/io/file_format.h"
 #include "reconplan/geometry/mesh_io.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/proxy/proxy_builder.h"
@@ -69,10 +70,19 @@ proxy::ProxySource source_of(const ProxyCommandOptions& o) {
       if (o.source == proxy::proxy_source_name(s)) return s;
     throw ConfigError("--source: unknown source '" + o.source + "' (mesh, point_cloud, dsm, cityjson)");
   }
+  // By content first (a .las must not reach the raster reader), then by extension.
+  switch (detect_file_format(o.input)) {
+    case FileFormat::Las:
+    case FileFormat::Laz: return proxy::ProxySource::PointCloud;  // LAZ: the reader says how to convert it
+    case FileFormat::Ply: return ply_has_faces(o.input) ? proxy::ProxySource::Mesh : proxy::ProxySource::PointCloud;
+    case FileFormat::Obj:
+    case FileFormat::Off: return proxy::ProxySource::Mesh;
+    case FileFormat::CityJson: return proxy::ProxySource::CityJson;
+    case FileFormat::Tiff: return proxy::ProxySource::Dsm;
+    case FileFormat::Unknown: break;
+  }
   const std::string ext = lower(std::filesystem::path(o.input).extension().string());
   if (ext == ".json" || ext == ".cityjson") return proxy::ProxySource::CityJson;
-  if (ext == ".obj" || ext == ".off") return proxy::ProxySource::Mesh;
-  if (ext == ".ply") return ply_has_faces(o.input) ? proxy::ProxySource::Mesh : proxy::ProxySource::PointCloud;
   return proxy::ProxySource::Dsm;  // GeoTIFF and every other raster format GDAL reads
 }
 

@@ -18,12 +18,26 @@
 #include <optional>
 #include <string_view>
 
+#include "reconplan/geometry/local_frame.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
 namespace {
 
 using Color = Eigen::Matrix<std::uint8_t, 3, 1>;
+
+/// A mesh as the file gives it: vertex positions in double (the file's own coordinates, which
+/// may be a projected CRS far from zero), everything else as in TriangleMesh (whose `vertices`
+/// stay empty until to_mesh() shifts and rounds them; see local_frame.h).
+struct FileMesh {
+  std::vector<Vec3d> positions;
+  TriangleMesh mesh;
+
+  TriangleMesh to_mesh(const Vec3d& origin) && {
+    mesh.vertices = to_local_float(positions, origin);
+    return std::move(mesh);
+  }
+};
 
 // ---------------------------------------------------------------------------------------------
 // Shared helpers
@@ -147,9 +161,10 @@ void require_faces(const std::filesystem::path& path, const TriangleMesh& mesh) 
 // ---------------------------------------------------------------------------------------------
 // OBJ
 
-TriangleMesh read_obj(const std::filesystem::path& path) {
+FileMesh read_obj(const std::filesystem::path& path) {
   const std::string text = read_file(path);
-  TriangleMesh mesh;
+  FileMesh file;
+  TriangleMesh& mesh = file.mesh;
   std::vector<Color> colors;
   std::vector<std::string_view> tokens;
   std::vector<int> polygon;
@@ -166,16 +181,15 @@ TriangleMesh read_obj(const std::filesystem::path& path) {
           fail(path, line, "vertex coordinate " + quoted(tokens[k + 1]) + " is not a number");
         }
       }
-      const Vec3f position(static_cast<float>(values[0]), static_cast<float>(values[1]),
-                           static_cast<float>(values[2]));
+      const Vec3d position(values[0], values[1], values[2]);
       if (!position.allFinite()) fail(path, line, "vertex has a non-finite coordinate");
-      mesh.vertices.push_back(position);
+      file.positions.push_back(position);
       if (tokens.size() == 7) colors.push_back(color_from_unit(values[3], values[4], values[5]));
     } else if (tokens[0] == "f") {
       if (tokens.size() < 4) fail(path, line, "face needs at least 3 vertices");
       polygon.clear();
       for (std::size_t k = 1; k < tokens.size(); ++k) {
-        polygon.push_back(resolve_obj_index(path, line, tokens[k], mesh.vertices.size()));
+        polygon.push_back(resolve_obj_index(path, line, tokens[k], file.positions.size()));
       }
       for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {  // fan triangulation
         mesh.triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
@@ -184,8 +198,8 @@ TriangleMesh read_obj(const std::filesystem::path& path) {
     // vt, vn, o, g, s, usemtl, mtllib, l, p ... carry nothing reconplan uses.
   });
   // Colours only count if every vertex has one; a partial set cannot be attributed.
-  if (!colors.empty() && colors.size() == mesh.vertices.size()) mesh.vertex_colors = std::move(colors);
-  return mesh;
+  if (!colors.empty() && colors.size() == file.positions.size()) mesh.vertex_colors = std::move(colors);
+  return file;
 }
 
 void write_obj(const std::filesystem::path& path, const TriangleMesh& mesh) {
@@ -220,7 +234,7 @@ void write_obj(const std::filesystem::path& path, const TriangleMesh& mesh) {
 // ---------------------------------------------------------------------------------------------
 // OFF (and COFF with per-vertex colours)
 
-TriangleMesh read_off(const std::filesystem::path& path) {
+FileMesh read_off(const std::filesystem::path& path) {
   const std::string text = read_file(path);
   struct Line {
     std::size_t number;
@@ -255,8 +269,9 @@ TriangleMesh read_off(const std::filesystem::path& path) {
          "file ends early: the header announces " + std::to_string(num_vertices) +
              " vertices and " + std::to_string(num_faces) + " faces");
   }
-  TriangleMesh mesh;
-  mesh.vertices.reserve(static_cast<std::size_t>(num_vertices));
+  FileMesh file;
+  TriangleMesh& mesh = file.mesh;
+  file.positions.reserve(static_cast<std::size_t>(num_vertices));
   for (long long i = 0; i < num_vertices; ++i) {
     const Line& line = lines[next++];
     const std::size_t needed = colored ? 6 : 3;
@@ -269,9 +284,9 @@ TriangleMesh read_off(const std::filesystem::path& path) {
         fail(path, line.number, "vertex value " + quoted(line.tokens[k]) + " is not a number");
       }
     }
-    const Vec3f position(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
+    const Vec3d position(v[0], v[1], v[2]);
     if (!position.allFinite()) fail(path, line.number, "vertex has a non-finite coordinate");
-    mesh.vertices.push_back(position);
+    file.positions.push_back(position);
     if (colored) {
       // COFF colours are integers 0..255 or floats 0..1.
       const bool unit = line.tokens[3].find('.') != std::string_view::npos;
@@ -310,7 +325,7 @@ TriangleMesh read_off(const std::filesystem::path& path) {
       mesh.triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
     }
   }
-  return mesh;
+  return file;
 }
 
 void write_off(const std::filesystem::path& path, const TriangleMesh& mesh) {
@@ -652,7 +667,7 @@ struct VertexLayout {
 };
 
 struct PlyData {
-  TriangleMesh mesh;
+  FileMesh file;
   std::vector<Vec3f> normals;
   std::vector<float> values;
   std::string value_name;
@@ -695,19 +710,17 @@ PlyData read_ply(const std::filesystem::path& path) {
   const auto on_row = [&](const PlyElement& element, std::uint64_t entry, const PlyRow& row,
                           std::size_t line) {
     if (&element == vertex_element) {
-      const Vec3f position(static_cast<float>(row.scalars[layout.x]),
-                           static_cast<float>(row.scalars[layout.y]),
-                           static_cast<float>(row.scalars[layout.z]));
+      const Vec3d position(row.scalars[layout.x], row.scalars[layout.y], row.scalars[layout.z]);
       if (!position.allFinite()) {
         fail(path, line, "vertex " + std::to_string(entry) + " has a non-finite coordinate");
       }
-      out.mesh.vertices.push_back(position);
+      out.file.positions.push_back(position);
       if (layout.nx >= 0) {
         out.normals.emplace_back(static_cast<float>(row.scalars[layout.nx]),
                                  static_cast<float>(row.scalars[layout.ny]),
                                  static_cast<float>(row.scalars[layout.nz]));
       }
-      if (layout.red >= 0) out.mesh.vertex_colors.push_back(layout.color(row));
+      if (layout.red >= 0) out.file.mesh.vertex_colors.push_back(layout.color(row));
       if (layout.value >= 0) out.values.push_back(static_cast<float>(row.scalars[layout.value]));
     } else if (&element == face_element) {
       const std::vector<double>& indices = row.lists[face_list];
@@ -726,7 +739,7 @@ PlyData read_ply(const std::filesystem::path& path) {
         polygon.push_back(static_cast<int>(index));
       }
       for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-        out.mesh.triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
+        out.file.mesh.triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
       }
     }
   };
@@ -824,23 +837,44 @@ void check_writable_mesh(const std::filesystem::path& path, const TriangleMesh& 
   }
 }
 
-}  // namespace
+/// The first bytes of a file (up to n), to tell formats by content.
+std::string file_start(const std::filesystem::path& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(n, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(n));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return head;
+}
 
-TriangleMesh read_mesh(const std::filesystem::path& path) {
+FileMesh read_file_mesh(const std::filesystem::path& path) {
+  // PLY and OFF say what they are in their first bytes, whatever the file's name.
+  const std::string head = file_start(path, 5);
+  if (head.rfind("ply", 0) == 0) return std::move(read_ply(path).file);
+  if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0) return read_off(path);
   const std::string ext = lower_extension(path);
-  TriangleMesh mesh;
-  if (ext == ".obj") {
-    mesh = read_obj(path);
-  } else if (ext == ".off") {
-    mesh = read_off(path);
-  } else if (ext == ".ply") {
-    mesh = std::move(read_ply(path).mesh);
-  } else {
-    fail(path, 0, "unknown mesh format '" + ext + "' (use a .obj, .ply or .off file)");
-  }
+  if (ext == ".obj") return read_obj(path);
+  if (ext == ".off") return read_off(path);
+  if (ext == ".ply") return std::move(read_ply(path).file);
+  fail(path, 0, "unknown mesh format '" + ext + "' (use a .obj, .ply or .off file)");
+}
+
+TriangleMesh finish_mesh(const std::filesystem::path& path, FileMesh file, const Vec3d& origin) {
+  TriangleMesh mesh = std::move(file).to_mesh(origin);
   require_faces(path, mesh);
   validate_mesh(mesh, path.string());
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh read_mesh(const std::filesystem::path& path) {
+  return finish_mesh(path, read_file_mesh(path), Vec3d::Zero());
+}
+
+TriangleMesh read_mesh(const std::filesystem::path& path, Vec3d& origin) {
+  FileMesh file = read_file_mesh(path);
+  origin = automatic_origin_for(file.positions);
+  return finish_mesh(path, std::move(file), origin);
 }
 
 void write_mesh(const std::filesystem::path& path, const TriangleMesh& mesh, PlyEncoding encoding) {
@@ -858,14 +892,12 @@ void write_mesh(const std::filesystem::path& path, const TriangleMesh& mesh, Ply
 }
 
 PointCloud read_point_cloud_ply(const std::filesystem::path& path) {
-  if (lower_extension(path) != ".ply") {
-    fail(path, 0, "point clouds are read from PLY files only (expected a .ply file)");
-  }
-  PlyData data = read_ply(path);
+  PlyData data = read_ply(path);  // by content: the header says whether it is a PLY
   PointCloud cloud;
-  cloud.positions = std::move(data.mesh.vertices);
+  cloud.origin = automatic_origin_for(data.file.positions);
+  cloud.positions = to_local_float(data.file.positions, cloud.origin);
   cloud.normals = std::move(data.normals);
-  cloud.colors = std::move(data.mesh.vertex_colors);
+  cloud.colors = std::move(data.file.mesh.vertex_colors);
   cloud.values = std::move(data.values);
   if (!data.value_name.empty()) cloud.value_name = data.value_name;
   return cloud;
@@ -889,9 +921,12 @@ void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& 
     throw Error(path.string() + ": point value name '" + cloud.value_name +
                 "' is not a valid PLY property name (non-empty, no spaces)");
   }
+  // A shifted cloud is written in its file coordinates, which need double precision.
+  const bool shifted = cloud.origin != Vec3d::Zero();
   PlyWriter w(encoding);
   w.header_line("element vertex " + std::to_string(n));
-  for (const char* axis : {"x", "y", "z"}) w.header_line(std::string("property float ") + axis);
+  for (const char* axis : {"x", "y", "z"})
+    w.header_line(std::string(shifted ? "property double " : "property float ") + axis);
   if (!cloud.normals.empty()) {
     for (const char* axis : {"nx", "ny", "nz"}) w.header_line(std::string("property float ") + axis);
   }
@@ -901,7 +936,12 @@ void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& 
   if (!cloud.values.empty()) w.header_line("property float " + cloud.value_name);
   w.end_header();
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) w.value(cloud.positions[i][k]);
+    if (shifted) {
+      const Vec3d p = cloud.positions[i].cast<double>() + cloud.origin;
+      for (int k = 0; k < 3; ++k) w.value(p[k]);
+    } else {
+      for (int k = 0; k < 3; ++k) w.value(cloud.positions[i][k]);
+    }
     if (!cloud.normals.empty()) {
       for (int k = 0; k < 3; ++k) w.value(cloud.normals[i][k]);
     }

@@ -34,9 +34,4 @@ int parse_epsg_code(const std::string& crs_name) {
   return 0;
 }
 
-Vec3d local_origin_for(const Vec3d& lo, const Vec3d& hi) {
-  const Vec3d center = 0.5 * (lo + hi);
-  return {std::round(center.x()), std::round(center.y()), 0.0};
-}
-
 }  // namespace reconplan::proxy

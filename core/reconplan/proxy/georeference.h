@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reconplan/geometry/local_frame.h"  // local_origin_for
 #include "reconplan/geometry/types.h"
 
 namespace reconplan::proxy {
@@ -28,9 +29,5 @@ struct Georeference {
 /// The EPSG code in a CRS name: "EPSG:28992", "urn:ogc:def:crs:EPSG::7415",
 /// "https://www.opengis.net/def/crs/EPSG/0/7415" (and the http:// variant); 0 if none.
 int parse_epsg_code(const std::string& crs_name);
-
-/// A local origin for data spanning [lo, hi]: the horizontal centre rounded to whole metres (so
-/// the shift is exact in every format), z = 0 (heights stay absolute).
-Vec3d local_origin_for(const Vec3d& lo, const Vec3d& hi);
 
 }  // namespace reconplan::proxy

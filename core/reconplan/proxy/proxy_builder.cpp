@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/point_cloud_io.h"
 #include "reconplan/proxy/cityjson_reader.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/proxy/height_map_filters.h"
@@ -121,9 +122,16 @@ void nadir_capture(const TriangleMesh& scene, const ProxyOptions& options, Proxy
   height_map_proxy(std::move(map), options, options.median_filter, options.fill_holes, proxy);
 }
 
+/// The CRS a file names: an EPSG code ("EPSG:32631") or a definition PROJ reads (WKT, "EPSG:a+b").
+void set_crs(Georeference& georeference, const std::string& crs) {
+  georeference.crs_name = crs.size() < 80 ? crs : crs.substr(0, 77) + "...";
+  georeference.epsg = parse_epsg_code(crs);
+  if (georeference.epsg == 0) georeference.wkt = crs;
+}
+
 void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
   const std::string what = options.path.string();
-  PointCloud cloud = read_point_cloud_ply(options.path);
+  PointCloud cloud = read_point_cloud(options.path);  // PLY or LAS, shifted in double (local_frame.h)
   if (cloud.positions.empty()) throw InputError(what + ": the point cloud has no points");
   std::vector<Vec3f> points;
   points.reserve(cloud.positions.size());
@@ -139,14 +147,8 @@ void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
                      " points has finite coordinates (all NaN or infinite)");
   proxy.statistics["points"] = points.size();
   proxy.statistics["points_dropped_nonfinite"] = cloud.positions.size() - points.size();
-  // Clouds in projected coordinates are moved near the origin (their float precision is already
-  // what the file gave, but the mesh should not lose more).
-  if (std::max(lo.head<2>().cwiseAbs().maxCoeff(), hi.head<2>().cwiseAbs().maxCoeff()) > 1e5) {
-    proxy.georeference.origin = local_origin_for(lo, hi);
-    for (Vec3f& p : points) p = (p.cast<double>() - proxy.georeference.origin).cast<float>();
-    lo -= proxy.georeference.origin;
-    hi -= proxy.georeference.origin;
-  }
+  proxy.georeference.origin = cloud.origin;
+  if (!cloud.crs.empty()) set_crs(proxy.georeference, cloud.crs);
   const Vec2d extent = (hi - lo).head<2>();
   if (!(extent.x() > 1e-6) || !(extent.y() > 1e-6))
     throw InputError(what + ": the point cloud covers no area (extent " + std::to_string(extent.x()) + " m x " +
@@ -236,7 +238,7 @@ ParameterSchema proxy_schema() {
   for (const auto& n : kSources) names.emplace_back(n.name);
   s.text("source", "nadir_capture").one_of(names)
       .describe("what the proxy is built from: nadir_capture (of the built-in scene), mesh, point_cloud, dsm, cityjson");
-  s.text("path", "").describe("input file for mesh (OBJ/PLY/OFF), point_cloud (PLY), dsm (GeoTIFF, any GDAL raster), cityjson");
+  s.text("path", "").describe("input file for mesh (OBJ/PLY/OFF), point_cloud (PLY or LAS), dsm (GeoTIFF, any GDAL raster), cityjson");
   s.real("cell_size_m", 0.0).range(0.0, 1000.0).with_unit("m")
       .describe("height map cell; 0 = 2 x gsd (nadir_capture, point_cloud), the pixel size (dsm), automatic (mesh, cityjson)");
   s.real("gsd_m", 0.0).range(0.0, 100.0).with_unit("m")
@@ -302,7 +304,7 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
       dsm_proxy(options, proxy);
       break;
     case ProxySource::Mesh:
-      mesh_proxy(read_mesh(options.path), options, options.path.string(), proxy);
+      mesh_proxy(read_mesh(options.path, proxy.georeference.origin), options, options.path.string(), proxy);
       break;
     case ProxySource::CityJson: {
       CityJsonOptions city_options;
