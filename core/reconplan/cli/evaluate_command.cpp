@@ -5,6 +5,10 @@
 // The view set is a pose file (CSV or JSON, columns in reconplan/io/view_io.h) or, without
 // --views, the initial network of the config's `initial_views` section (nadir grid, oblique grid
 // or uniform; --pattern, --count and --altitude override it).
+//
+// `reconplan evaluate PLAN_DIR` scores a plan's output directory as the plan did: its resolved
+// config.yaml, its proxy.ply (the planning surface of it, as plan_engine.h builds it) and its
+// views.csv, so the figures equal those in its summary.json (which are printed beside them).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,8 +20,10 @@
 
 #include "reconplan/cli/command.h"
 #include "reconplan/cli/common.h"
+#include "reconplan/geometry/mesh_io.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/pipeline/camera_section.h"
+#include "reconplan/pipeline/plan_engine.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
 #include "reconplan/planning/initial_views_config.h"
@@ -27,6 +33,7 @@ namespace reconplan::cli {
 namespace {
 
 struct EvaluateOptions {
+  std::string plan_dir;    ///< a `reconplan plan` output directory
   ConfigOptions config;
   std::string scene;       ///< preset name or mesh path
   std::string views;       ///< pose file
@@ -53,17 +60,59 @@ const ConfigNode& section(const ConfigNode& root, const char* key) {
   return n ? *n : kNull;
 }
 
+/// A plan's output directory: the files evaluate needs from it, or an error naming what is missing.
+std::filesystem::path plan_file(const std::filesystem::path& dir, const char* name) {
+  const std::filesystem::path file = dir / name;
+  if (!std::filesystem::is_regular_file(file))
+    throw InputError("evaluate: '" + dir.string() + "' is not a complete plan output directory: it has no " + name +
+                     " (give the -o directory of a finished 'reconplan plan' run)");
+  return file;
+}
+
+/// The figures the plan recorded for its final views: the optimize stage's, or the initial
+/// network's where the plan ran no optimizer; null where summary.json has neither.
+nlohmann::json planned_figures(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.is_object()) return nullptr;
+  for (const char* stage : {"optimize", "initial_views"}) {
+    const nlohmann::json* figures = nullptr;
+    if (const auto results = summary.find("results"); results != summary.end() && results->is_object())
+      if (const auto s = results->find(stage); s != results->end() && s->is_object())
+        if (const auto f = s->find("figures"); f != s->end()) figures = &*f;
+    if (figures) return *figures;
+  }
+  return nullptr;
+}
+
+std::unique_ptr<EngineSession> plan_dir_session(const EvaluateOptions& o, const ConfigNode& root,
+                                                const PluginRegistry& registry, const Camera& camera) {
+  const ParameterSet params = bind_parameters(proxy_schema(), section(root, "proxy"), "proxy");
+  proxy::Proxy proxy;
+  proxy.mesh = read_mesh(plan_file(o.plan_dir, "proxy.ply"));
+  return make_plan_engine(root, registry, proxy, proxy::proxy_options(params), camera);
+}
+
 int run_evaluate(EvaluateOptions o) {
   const auto t0 = std::chrono::steady_clock::now();
+  const bool of_plan = !o.plan_dir.empty();
+  if (of_plan) {
+    if (!o.scene.empty()) throw ConfigError("evaluate: --scene cannot be combined with PLAN_DIR (the plan's proxy is used)");
+    if (o.config.config_file.empty()) o.config.config_file = plan_file(o.plan_dir, "config.yaml").string();
+    if (o.views.empty() && o.pattern.empty() && o.count < 0 && o.altitude_m <= 0)
+      o.views = plan_file(o.plan_dir, "views.csv").string();
+  }
   add_scene_and_network_overrides(o, o.config.overrides);
   const ConfigNode root = load_config_from_options(o.config);
   const std::filesystem::path out_dir =
       !o.output.empty() ? std::filesystem::path(o.output)
+      : of_plan         ? std::filesystem::path(o.plan_dir) / "evaluate"
                         : std::filesystem::path(root.has("output_dir") ? root.at("output_dir").as_string() : "out") /
                               "evaluate";
   const PluginRegistry registry = discover_plugins(o.config, root);
   const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
-  auto session = make_engine_session(scene_mesh_from_config(root), camera, root, registry);
+  auto session = of_plan ? plan_dir_session(o, root, registry, camera)
+                         : make_engine_session(scene_mesh_from_config(root), camera, root, registry);
 
   std::vector<ViewPose> views;
   nlohmann::json view_source;
@@ -98,6 +147,11 @@ int run_evaluate(EvaluateOptions o) {
   write_views(out_dir / "views.csv", views);
   summary["outputs"]["views_csv"] = (out_dir / "views.csv").string();
   summary["statistics"] = session->backend->statistics();
+  const nlohmann::json planned = of_plan ? planned_figures(o.plan_dir) : nlohmann::json();
+  if (of_plan) {
+    summary["plan_dir"] = o.plan_dir;
+    summary["planned_figures"] = planned;
+  }
   summary["seconds"] = {{"set_views", set_views_s},
                         {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
   const auto summary_path = out_dir / "summary.json";
@@ -105,14 +159,24 @@ int run_evaluate(EvaluateOptions o) {
   if (!std::filesystem::exists(summary_path)) throw InputError("cannot write " + summary_path.string());
 
   std::printf("%s\n", format_figures(figures, h_max).c_str());
+  if (of_plan && !planned.is_null()) {
+    const bool same = planned == summary["figures"];
+    std::printf("plan        %s\n", same ? "the same figures as the plan's summary.json"
+                                         : "DIFFERENT from the plan's summary.json (see planned_figures)");
+    if (!same) spdlog::warn("evaluate: the figures differ from those the plan recorded in summary.json");
+  }
   std::printf("written     %s\n", out_dir.string().c_str());
   return 0;
 }
 
 const CommandRegistration kEvaluate{
-    "evaluate", "Figures of a view set (file or initial network) on a scene: |U|, h, O, PLY, histogram", 40,
+    "evaluate", "Figures of a view set (file, initial network or a plan directory) on a scene: |U|, h, O, PLY, histogram", 40,
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<EvaluateOptions>();
+      sub.add_option("plan_dir", o->plan_dir,
+                     "A 'reconplan plan' output directory: its config.yaml, proxy.ply and views.csv are scored "
+                     "as the plan scored them")
+          ->check(CLI::ExistingDirectory);
       add_config_options(sub, o->config);
       sub.add_option("--scene", o->scene, "Built-in preset name or a mesh file (sets scene.preset / scene.mesh)");
       sub.add_option("--views", o->views, "Pose file (.csv or .json: x,y,z,yaw_deg,pitch_deg); default: initial_views")

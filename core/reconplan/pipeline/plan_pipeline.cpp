@@ -13,10 +13,9 @@
 #include "reconplan/io/view_io.h"
 #include "reconplan/mission/plan_missions.h"
 #include "reconplan/optimize/optimizer.h"
-#include "reconplan/pipeline/backend_selection.h"
 #include "reconplan/pipeline/camera_section.h"
 #include "reconplan/pipeline/plan_config.h"
-#include "reconplan/pipeline/planning_surface.h"
+#include "reconplan/pipeline/plan_engine.h"
 #include "reconplan/pipeline/stage_timer.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
@@ -93,7 +92,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   const PluginRegistry registry = PluginRegistry::discover(paths);
   validate_plan_config(root, registry);
 
-  const std::uint64_t seed = root.find("seed") ? static_cast<std::uint64_t>(root.at("seed").as_int()) : 1;
+  const std::uint64_t seed = plan_seed(root);
   PlanOutcome outcome;
   outcome.output_dir = output_dir_of(root, options);
   const std::filesystem::path& out = outcome.output_dir;
@@ -149,15 +148,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
   std::unique_ptr<EngineSession> session;
   stages.run("engine", [&] {
-    const SamplingOptions sampling =
-        sampling_options(bind_parameters(sampling_schema(), section(root, "sampling"), "sampling"), seed);
-    const EngineOptions engine = engine_options(bind_parameters(engine_schema(), section(root, "engine"), "engine"));
-    auto heuristic = registry.create_from_config<Heuristic>(section(root, "heuristic"), "heuristic");
-    auto backend = select_backend(registry, section(root, "backend"));
-    // Samples go on what a camera can see; the whole closed proxy still occludes (see
-    // planning_surface.h). Only height-map proxies carry the artificial bottom and skirt faces.
-    TriangleMesh surface = planning_surface(proxy, proxy_opts);
-    session = make_engine_session(std::move(surface), camera, sampling, engine, std::move(heuristic), std::move(backend));
+    session = make_plan_engine(root, registry, proxy, proxy_opts, camera);
     return session->describe();
   });
   Backend& backend = *session->backend;

@@ -1,0 +1,25 @@
+#pragma once
+// The engine a plan optimises against: samples on the planning surface of the proxy
+// (planning_surface.h), the configured heuristic and the selected backend (backend_selection.h),
+// seeded by the config. `reconplan plan` and `reconplan evaluate PLAN_DIR` both build it here, so
+// an evaluation of a plan scores exactly the samples the plan optimised.
+#include <memory>
+
+#include "reconplan/camera/camera.h"
+#include "reconplan/config/config_node.h"
+#include "reconplan/planning/engine_session.h"
+#include "reconplan/plugin/plugin_registry.h"
+#include "reconplan/proxy/proxy_builder.h"
+
+namespace reconplan {
+
+/// The config's top-level `seed` (1 where it has none).
+std::uint64_t plan_seed(const ConfigNode& root);
+
+/// Sections `sampling`, `engine`, `heuristic` and `backend` of `root`, on `proxy` as built with
+/// `proxy_options`.
+std::unique_ptr<EngineSession> make_plan_engine(const ConfigNode& root, const PluginRegistry& registry,
+                                                const proxy::Proxy& proxy, const proxy::ProxyOptions& proxy_options,
+                                                const Camera& camera);
+
+}  // namespace reconplan

@@ -1,0 +1,90 @@
+// A plan of a real-format input in real coordinates, end to end through the executable: an aerial
+// LAS cloud in UTM 31N (a building on terrain at 300 m), planned, then scored again with
+// `reconplan evaluate PLAN_DIR`, which must reproduce the plan's own figures exactly.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../io/las_writer.h"
+#include "../io/temp_dir.h"
+
+namespace reconplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+int run(const std::string& arguments, const fs::path& log) {
+  const std::string command = std::string(RECONPLAN_EXECUTABLE) + " " + arguments + " >" + log.string() + " 2>&1";
+  return std::system(command.c_str());
+}
+
+std::string log_of(const fs::path& log) {
+  std::ifstream in(log);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A 40 × 40 m nadir cloud at 0.5 m spacing: ground at 300 m, a 12 × 10 × 9 m building.
+std::vector<test::LasPoint> building_cloud(double east, double north) {
+  std::vector<test::LasPoint> points;
+  for (int i = 0; i <= 80; ++i)
+    for (int j = 0; j <= 80; ++j) {
+      const double x = i * 0.5, y = j * 0.5;
+      const bool roof = x >= 14 && x <= 26 && y >= 15 && y <= 25;
+      points.push_back({east + x + 0.0004, north + y + 0.0007, roof ? 309.0 : 300.0, roof ? 6 : 2});
+    }
+  return points;
+}
+
+TEST(PlanDirEvaluation, AUtmLasPlanIsScoredExactlyAsThePlanScoredIt) {
+  if (!fs::exists(RECONPLAN_EXECUTABLE)) GTEST_SKIP() << "reconplan executable not built: " << RECONPLAN_EXECUTABLE;
+  const test::TempDir dir;
+  test::LasSpec spec;
+  spec.offset_x = 431000;
+  spec.offset_y = 5123000;
+  spec.geokeys = {1, 1, 0, 1, 3072, 0, 1, 32631};  // ProjectedCSType = WGS 84 / UTM 31N
+  const fs::path cloud = dir.write("site.las", test::make_las(spec, building_cloud(431200, 5123400)));
+  const fs::path plan = dir / "plan";
+  const std::string sets =
+      " --set proxy.source=point_cloud --set proxy.path=" + cloud.string() +
+      " --set sampling.density_per_m2=2 --set optimizer.max_iterations=40 --set optimizer.max_time_s=0"
+      " --set tour=none --set engine.histogram_subdivisions=1 --set engine.orientation_resolution_deg=10";
+  ASSERT_EQ(run("plan -o " + plan.string() + sets, dir / "plan.log"), 0) << log_of(dir / "plan.log");
+
+  const nlohmann::json summary = read_json(plan / "summary.json");
+  const nlohmann::json& proxy = summary["results"]["proxy"];
+  // The local frame sits at the cloud's rounded centre, in the CRS the file's GeoTIFF keys name.
+  EXPECT_EQ(proxy["georeference"]["epsg"], 32631);
+  EXPECT_EQ(proxy["georeference"]["origin"], nlohmann::json::array({431220.0, 5123420.0, 0.0}));
+
+  ASSERT_EQ(run("evaluate " + plan.string(), dir / "evaluate.log"), 0) << log_of(dir / "evaluate.log");
+  const nlohmann::json evaluation = read_json(plan / "evaluate" / "summary.json");
+  const nlohmann::json& planned = summary["results"]["optimize"]["figures"];
+  ASSERT_TRUE(planned.is_object());
+  EXPECT_EQ(evaluation["figures"], planned) << "evaluate PLAN_DIR must score the plan's own samples and views";
+  EXPECT_EQ(evaluation["planned_figures"], planned);
+  EXPECT_NE(log_of(dir / "evaluate.log").find("the same figures as the plan's summary.json"), std::string::npos);
+  // The samples are the planning surface's: the proxy's closing bottom and skirts are not among them.
+  EXPECT_EQ(evaluation["engine"]["samples"], summary["results"]["engine"]["samples"]);
+}
+
+TEST(PlanDirEvaluation, NamesWhatADirectoryLacks) {
+  if (!fs::exists(RECONPLAN_EXECUTABLE)) GTEST_SKIP() << "reconplan executable not built: " << RECONPLAN_EXECUTABLE;
+  const test::TempDir dir;
+  fs::create_directories(dir / "empty");
+  EXPECT_NE(run("evaluate " + (dir / "empty").string(), dir / "log"), 0);
+  const std::string log = log_of(dir / "log");
+  EXPECT_NE(log.find("is not a complete plan output directory: it has no config.yaml"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace reconplan
