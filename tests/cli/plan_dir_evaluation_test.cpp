@@ -3,11 +3,15 @@
 // `reconplan evaluate PLAN_DIR`, which must reproduce the plan's own figures exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+
+#include "reconplan/geometry/mesh_io.h"
 
 #include "../io/las_writer.h"
 #include "../io/temp_dir.h"
@@ -75,6 +79,36 @@ TEST(PlanDirEvaluation, AUtmLasPlanIsScoredExactlyAsThePlanScoredIt) {
   EXPECT_NE(log_of(dir / "evaluate.log").find("the same figures as the plan's summary.json"), std::string::npos);
   // The samples are the planning surface's: the proxy's closing bottom and skirts are not among them.
   EXPECT_EQ(evaluation["engine"]["samples"], summary["results"]["engine"]["samples"]);
+}
+
+TEST(InputCoordinates, AUtmMeshComesBackToTheMillimetreAfterTheProxyStage) {
+  if (!fs::exists(RECONPLAN_EXECUTABLE)) GTEST_SKIP() << "reconplan executable not built: " << RECONPLAN_EXECUTABLE;
+  const test::TempDir dir;
+  // A 20 × 16 × 12 m box with millimetre corners in UTM 32N, as an OBJ whose name says nothing
+  // (the reader is chosen by content).
+  const Vec3d lo(512345.678, 5333444.444, 312.345), size(20.001, 16.002, 12.003);
+  std::string obj;
+  std::vector<Vec3d> corners;
+  char line[128];
+  for (int k = 0; k < 8; ++k) {
+    corners.push_back(lo + Vec3d(k & 1 ? size.x() : 0, k & 2 ? size.y() : 0, k & 4 ? size.z() : 0));
+    std::snprintf(line, sizeof line, "v %.3f %.3f %.3f\n", corners.back().x(), corners.back().y(), corners.back().z());
+    obj += line;
+  }
+  obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  const fs::path input = dir.write("survey_export.txt", obj);
+  ASSERT_EQ(run("proxy --input " + input.string() + " -o " + (dir / "out").string(), dir / "log"), 0) << log_of(dir / "log");
+  const nlohmann::json stats = read_json(dir / "out" / "proxy.json");
+  EXPECT_EQ(stats["source"], "mesh");
+  const nlohmann::json& o = stats["georeference"]["origin"];
+  const Vec3d origin(o[0].get<double>(), o[1].get<double>(), o[2].get<double>());
+  const TriangleMesh proxy = read_mesh(dir / "out" / "proxy.ply");
+  ASSERT_EQ(proxy.num_vertices(), 8u);
+  for (const Vec3d& c : corners) {
+    double nearest = 1e9;
+    for (const Vec3f& v : proxy.vertices) nearest = std::min(nearest, (v.cast<double>() + origin - c).norm());
+    EXPECT_LT(nearest, 1e-3) << "corner " << c.transpose();
+  }
 }
 
 TEST(PlanDirEvaluation, NamesWhatADirectoryLacks) {

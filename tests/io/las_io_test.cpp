@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reconplan/io/file_format.h"
+#include "reconplan/util/file_format.h"
 #include "reconplan/io/point_cloud_io.h"
 #include "las_writer.h"
 #include "temp_dir.h"

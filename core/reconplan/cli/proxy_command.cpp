@@ -17,7 +17,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/cli/command.h"
-#include "reconplan/io/file_format.h"
+#include "reconplan/util/file_format.h"
 #include "reconplan/geometry/mesh_io.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/proxy/proxy_builder.h"

@@ -20,6 +20,7 @@
 
 #include "reconplan/geometry/local_frame.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/file_format.h"
 
 namespace reconplan {
 namespace {
@@ -837,22 +838,18 @@ void check_writable_mesh(const std::filesystem::path& path, const TriangleMesh& 
   }
 }
 
-/// The first bytes of a file (up to n), to tell formats by content.
-std::string file_start(const std::filesystem::path& path, std::size_t n) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(n, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(n));
-  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
-  return head;
-}
-
 FileMesh read_file_mesh(const std::filesystem::path& path) {
-  // PLY and OFF say what they are in their first bytes, whatever the file's name.
-  const std::string head = file_start(path, 5);
-  if (head.rfind("ply", 0) == 0) return std::move(read_ply(path).file);
-  if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0) return read_off(path);
+  // By content first (file_format.h): a mesh exported as .txt or .dat is still read.
+  switch (const FileFormat format = detect_file_format(path)) {
+    case FileFormat::Ply: return std::move(read_ply(path).file);
+    case FileFormat::Off: return read_off(path);
+    case FileFormat::Obj: return read_obj(path);
+    case FileFormat::Unknown: break;
+    default:
+      fail(path, 0, std::string("is a ") + file_format_name(format) +
+                        " file, not a mesh (meshes are OBJ, PLY or OFF files; set the input's source to match)");
+  }
   const std::string ext = lower_extension(path);
-  if (ext == ".obj") return read_obj(path);
   if (ext == ".off") return read_off(path);
   if (ext == ".ply") return std::move(read_ply(path).file);
   fail(path, 0, "unknown mesh format '" + ext + "' (use a .obj, .ply or .off file)");

@@ -13,6 +13,7 @@
 
 #include "reconplan/geometry/local_frame.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/file_format.h"
 
 namespace reconplan {
 namespace {
@@ -103,11 +104,6 @@ struct CrsRecords {
 };
 
 }  // namespace
-
-bool las_is_compressed(std::string_view header) {
-  if (header.size() <= kPointFormat) return false;
-  return (static_cast<unsigned char>(header[kPointFormat]) & 0xC0u) != 0;
-}
 
 PointCloud read_las(const std::filesystem::path& path) {
   LasFile file(path);

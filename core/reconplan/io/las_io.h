@@ -15,10 +15,6 @@
 
 namespace reconplan {
 
-/// True if `header` (the first bytes of a file starting with "LASF") announces compressed points
-/// (LAZ sets bit 7 or 6 of the point data record format).
-bool las_is_compressed(std::string_view header);
-
 /// Reads a LAS file. positions = exact coordinates − cloud.origin; classes: the ASPRS class of
 /// each point; colors where the format has RGB; crs from the projection records. Throws
 /// InputError naming the file and what is wrong (truncated, bad scale, LAZ, unknown format).

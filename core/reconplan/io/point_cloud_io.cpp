@@ -1,6 +1,6 @@
 #include "reconplan/io/point_cloud_io.h"
 
-#include "reconplan/io/file_format.h"
+#include "reconplan/util/file_format.h"
 #include "reconplan/io/las_io.h"
 #include "reconplan/util/error.h"
 

@@ -1,4 +1,4 @@
-#include "reconplan/io/file_format.h"
+#include "reconplan/util/file_format.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,6 @@
 #include <string>
 #include <string_view>
 
-#include "reconplan/io/las_io.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -53,6 +52,12 @@ std::string_view first_statement(std::string_view text) {
 }
 
 }  // namespace
+
+bool las_is_compressed(std::string_view header) {
+  constexpr std::size_t kPointFormatByte = 104;
+  if (header.size() <= kPointFormatByte) return false;
+  return (static_cast<unsigned char>(header[kPointFormatByte]) & 0xC0u) != 0;
+}
 
 const char* file_format_name(FileFormat format) {
   switch (format) {
