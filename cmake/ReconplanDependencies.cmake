@@ -10,6 +10,7 @@ find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(ompl REQUIRED)
+find_package(PROJ 9 CONFIG REQUIRED)      # libproj-dev: georeferenced missions (core/reconplan/mission)
 # OMPL's config names its Boost libraries by absolute path without checking them; a missing one
 # would surface only at link time as "No rule to make target". Say which package provides it.
 foreach(ompl_dependency IN LISTS OMPL_LIBRARIES)

@@ -22,6 +22,8 @@ packages=(
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   libcgal-dev                      # CGAL: proxy geometry
   libgdal-dev libgeographiclib-dev # GDAL, GeographicLib: rasters and geodetic mission export
+  libproj-dev proj-data            # PROJ and its grids (EGM96 geoid): georeferenced missions
+  proj-bin gdal-bin python3-pyproj python3-gdal  # the independent georeference checks of tests/mission
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
 )
 

@@ -42,7 +42,8 @@ struct MissionFixture {
   Vec3d home{3, 3, 1};
   Trajectory trajectory;
   GeodeticOrigin origin{47.3769, 8.5417, 408.0};
-  EnuConverter converter{origin};
+  EnuConverter converter{origin};  ///< decodes what the writers wrote
+  std::unique_ptr<GeodeticFrame> frame = make_tangent_plane_frame(origin, "auto");
 
   explicit MissionFixture(double max_flight_time_s = 480.0) {
     FlightOptions flights;
@@ -51,7 +52,7 @@ struct MissionFixture {
     trajectory = plan_trajectory(views, fixture_tour(views, home, &airspace), &airspace, home, {}, flights);
   }
   MissionContext context(bool geodetic = true) const {
-    return MissionContext{views, trajectory, camera_preset("sony-nex7"), geodetic ? &converter : nullptr,
+    return MissionContext{views, trajectory, camera_preset("sony-nex7"), geodetic ? frame.get() : nullptr,
                           airspace.bounds(), 5.0, 1.5};
   }
 };

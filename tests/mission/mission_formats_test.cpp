@@ -50,9 +50,11 @@ void check_view_items(const nlohmann::json& items, std::size_t i, const ViewPose
   EXPECT_EQ(wp.at("command"), mav::kCmdNavWaypoint);
   EXPECT_EQ(wp.at("frame"), mav::kFrameGlobalRelativeAlt);
   EXPECT_DOUBLE_EQ(wp.at("params")[0].get<double>(), hold);
-  EXPECT_NEAR(wp.at("params")[6].get<double>(), view.position.z(), 1e-6);  // home ground at z = 0
+  // Home ground at z = 0; heights above take-off are orthometric differences (Earth curvature and
+  // the geoid's slope move them by about a millimetre over 100 m of the tangent plane).
+  EXPECT_NEAR(wp.at("params")[6].get<double>(), view.position.z(), 1e-2);
   if (px4) {
-    EXPECT_NEAR(wp.at("params")[3].get<double>(), wrap_yaw_deg(view.yaw_deg), 1e-9);
+    EXPECT_NEAR(wp.at("params")[3].get<double>(), wrap_yaw_deg(view.yaw_deg), 2e-3);  // true north ≈ +y here
     const auto& gimbal = items.at(i + 1);
     EXPECT_EQ(gimbal.at("command"), mav::kCmdDoGimbalManagerPitchYaw);
     EXPECT_EQ(gimbal.at("frame"), mav::kFrameMission);
@@ -62,7 +64,7 @@ void check_view_items(const nlohmann::json& items, std::size_t i, const ViewPose
     EXPECT_TRUE(wp.at("params")[3].is_null());
     const auto& yaw = items.at(i + 1);
     EXPECT_EQ(yaw.at("command"), mav::kCmdConditionYaw);
-    EXPECT_NEAR(yaw.at("params")[0].get<double>(), wrap_yaw_deg(view.yaw_deg), 1e-9);
+    EXPECT_NEAR(yaw.at("params")[0].get<double>(), wrap_yaw_deg(view.yaw_deg), 2e-3);
     EXPECT_EQ(yaw.at("params")[3].get<double>(), 0.0);  // absolute
     const auto& mount = items.at(i + 2);
     EXPECT_EQ(mount.at("command"), mav::kCmdDoMountControl);
@@ -83,8 +85,11 @@ void check_qgc_plan(const MissionFixture& fx, QgcFlavour flavour) {
     EXPECT_EQ(mission.at("version"), 2);
     EXPECT_EQ(mission.at("firmwareType"), px4 ? mav::kAutopilotPx4 : mav::kAutopilotArduPilot);
     const auto& home = mission.at("plannedHomePosition");
-    const Vec3d home_enu = fx.converter.to_enu({home[0].get<double>(), home[1].get<double>(), home[2].get<double>()});
-    EXPECT_LT((home_enu - Vec3d(fx.home.x(), fx.home.y(), 0.0)).norm(), 1e-6);
+    const Vec3d home_enu = fx.converter.to_enu({home[0].get<double>(), home[1].get<double>(), fx.origin.height_m});
+    EXPECT_LT((home_enu.head<2>() - fx.home.head<2>()).norm(), 1e-6);
+    // AMSL (EGM96 here, about 48 m below the ellipsoidal height in Zurich).
+    EXPECT_NEAR(home[2].get<double>(), fx.frame->orthometric_height(Vec3d(fx.home.x(), fx.home.y(), 0.0)), 1e-9);
+    EXPECT_NEAR(home[2].get<double>(), fx.origin.height_m - 48.0, 3.0);
     const auto& polygon = plan.at("geoFence").at("polygons").at(0);
     EXPECT_TRUE(polygon.at("inclusion").get<bool>());
     ASSERT_EQ(polygon.at("polygon").size(), 4u);
@@ -116,7 +121,7 @@ void check_qgc_plan(const MissionFixture& fx, QgcFlavour flavour) {
             fx.converter.to_enu({p[4].get<double>(), p[5].get<double>(), fx.origin.height_m + p[6].get<double>()});
         bool matched = false;
         for (const Waypoint& w : flight.waypoints) {
-          if ((w.position.head<2>() - enu.head<2>()).norm() < 2e-3 && std::abs(w.position.z() - p[6].get<double>()) < 1e-6) {
+          if ((w.position.head<2>() - enu.head<2>()).norm() < 2e-3 && std::abs(w.position.z() - p[6].get<double>()) < 1e-2) {
             matched = true;
             if (w.kind == WaypointKind::View) {
               ASSERT_LT(next_view, flight.views.size());
@@ -152,16 +157,19 @@ TEST(Kml, PathAndCamerasRoundTrip) {
     blocks.push_back((*it)[1]);
   }
   ASSERT_EQ(blocks.size(), fx.trajectory.flights.size() + fx.views.size());
-  auto parse = [&](const std::string& triple) {
+  // lon,lat,height above sea level (altitudeMode absolute): orthometric.
+  auto distance = [&](const std::string& triple, const Vec3d& expected) {
     const auto c = split(triple, ',');
-    return fx.converter.to_enu({std::stod(c.at(1)), std::stod(c.at(0)), std::stod(c.at(2))});
+    const Vec3d enu = fx.converter.to_enu({std::stod(c.at(1)), std::stod(c.at(0)), fx.origin.height_m + expected.z()});
+    EXPECT_NEAR(std::stod(c.at(2)), fx.frame->orthometric_height(expected), 1e-3);
+    return (enu.head<2>() - expected.head<2>()).norm();
   };
   const auto path = split(blocks[0], ' ');
   ASSERT_EQ(path.size(), fx.trajectory.flights[0].waypoints.size());
-  for (std::size_t i = 0; i < path.size(); ++i) EXPECT_LT((parse(path[i]) - fx.trajectory.flights[0].waypoints[i].position).norm(), 1e-3);
+  for (std::size_t i = 0; i < path.size(); ++i) EXPECT_LT(distance(path[i], fx.trajectory.flights[0].waypoints[i].position), 1e-3);
   std::size_t b = fx.trajectory.flights.size();
   for (const Flight& f : fx.trajectory.flights) {
-    for (auto v : f.views) EXPECT_LT((parse(blocks[b++]) - fx.views[v].position).norm(), 1e-3);
+    for (auto v : f.views) EXPECT_LT(distance(blocks[b++], fx.views[v].position), 1e-3);
   }
 }
 

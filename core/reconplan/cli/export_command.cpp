@@ -3,7 +3,9 @@
 // `mission` section (formats, flavour, geodetic_origin), e.g.
 //   reconplan export out/default --set 'mission.geodetic_origin={lat: 47.37, lon: 8.54, h: 410}'
 //   reconplan export out/default -o out/missions --set 'mission.formats=[qgc, kml]' --set mission.flavour=both
-// Without a geodetic origin in the config, the one stored in trajectory.json (if any) is used.
+// The plan's georeference (PLAN_DIR/georeference.json, else the one in trajectory.json) gives the
+// frame: the input's CRS or the geodetic origin it was planned with; a config's geodetic_origin
+// is used only for a plan that has neither.
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -72,11 +74,26 @@ int run_export(const ExportOptions& options) {
       }
     }
   }
-  if (!mission.mission.geodetic_origin && trajectory_json.contains("geodetic_origin") &&
-      trajectory_json["geodetic_origin"].is_object()) {
-    const auto& o = trajectory_json["geodetic_origin"];
-    mission.mission.geodetic_origin = GeodeticOrigin{o.at("lat").get<double>(), o.at("lon").get<double>(), o.value("h", 0.0)};
-    spdlog::info("export: using the geodetic origin stored in {}", trajectory_path.string());
+  nlohmann::json georeference;
+  if (fs::exists(plan_dir / "georeference.json")) {
+    georeference = read_json_file(plan_dir / "georeference.json");
+  } else if (trajectory_json.contains("georeference") && trajectory_json["georeference"].is_object()) {
+    georeference = trajectory_json["georeference"];
+  }
+  std::unique_ptr<GeodeticFrame> frame;
+  std::vector<std::string> warnings;
+  if (georeference.is_object()) {
+    frame = frame_from_json(georeference);
+    spdlog::info("export: the plan's georeference ({})", georeference.value("kind", std::string()));
+  } else {
+    if (!mission.mission.geodetic_origin && trajectory_json.contains("geodetic_origin") &&
+        trajectory_json["geodetic_origin"].is_object()) {  // a plan written before georeference.json
+      const auto& o = trajectory_json["geodetic_origin"];
+      mission.mission.geodetic_origin =
+          GeodeticOrigin{o.at("lat").get<double>(), o.at("lon").get<double>(), o.value("h", 0.0)};
+      spdlog::info("export: using the geodetic origin stored in {}", trajectory_path.string());
+    }
+    frame = resolve_geodetic_frame(mission.mission, nullptr, warnings);
   }
   mission.flights.max_speed_mps = trajectory_json.value("max_speed_mps", mission.flights.max_speed_mps);
   mission.flights.waypoint_hold_s = trajectory_json.value("waypoint_hold_s", mission.flights.waypoint_hold_s);
@@ -88,7 +105,7 @@ int run_export(const ExportOptions& options) {
   }
   const fs::path out_dir = options.output_dir.empty() ? plan_dir / "export" : fs::path(options.output_dir);
   const MissionSummary summary = write_missions(views, trajectory, camera_from(trajectory_json), mission.mission,
-                                                mission.flights, geofence, out_dir);
+                                                mission.flights, geofence, out_dir, frame.get(), std::move(warnings));
   spdlog::info("export: {} flights, {} images, {:.0f} m, {:.1f} min -> {} files in {}", trajectory.flights.size(),
                trajectory.images, trajectory.distance_m, trajectory.duration_s / 60.0, summary.files.size(),
                out_dir.string());

@@ -1,4 +1,6 @@
-// ENU outputs: views and trajectory tables, the COLMAP model of the planned cameras.
+// Local outputs: views and trajectory tables, the COLMAP model of the planned cameras.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "reconplan/mission/mission_formats.h"
@@ -23,39 +25,52 @@ VisitIndex visit_index(const MissionContext& ctx) {
   return index;
 }
 
-std::string geo_columns(const MissionContext& ctx, const Vec3d& p) {
+// Geodetic columns: latitude, longitude, ellipsoidal height (empty where the frame has none),
+// orthometric height, true heading of the local yaw.
+constexpr const char* kGeoHeader = ",latitude_deg,longitude_deg,height_m,height_amsl_m,heading_deg";
+
+std::string geo_columns(const MissionContext& ctx, const Vec3d& p, double yaw_deg) {
   if (!ctx.geodetic) return "";
   const Geodetic g = ctx.geodetic->to_geodetic(p);
-  return fmt::format(",{:.9f},{:.9f},{:.3f}", g.latitude_deg, g.longitude_deg, g.height_m);
+  return fmt::format(",{:.9f},{:.9f},{},{:.3f},{:.4f}", g.latitude_deg, g.longitude_deg,
+                     std::isfinite(g.height_m) ? fmt::format("{:.3f}", g.height_m) : std::string(),
+                     ctx.geodetic->orthometric_height(p), ctx.geodetic->true_heading_deg(p, yaw_deg));
 }
 
-void add_geodetic(nlohmann::json& j, const MissionContext& ctx, const Vec3d& p) {
+void add_geodetic(nlohmann::json& j, const MissionContext& ctx, const Vec3d& p, double yaw_deg) {
   if (!ctx.geodetic) return;
   const Geodetic g = ctx.geodetic->to_geodetic(p);
   j["latitude_deg"] = g.latitude_deg;
   j["longitude_deg"] = g.longitude_deg;
-  j["height_m"] = g.height_m;
+  j["height_m"] = std::isfinite(g.height_m) ? nlohmann::json(g.height_m) : nlohmann::json(nullptr);
+  j["height_amsl_m"] = ctx.geodetic->orthometric_height(p);
+  j["heading_deg"] = ctx.geodetic->true_heading_deg(p, yaw_deg);
 }
 
+/// The tangent-plane origin as `reconplan export` reads it back (null for other frames).
 nlohmann::json origin_json(const MissionContext& ctx) {
   if (!ctx.geodetic) return nullptr;
-  const auto& o = ctx.geodetic->origin();
-  return {{"lat", o.latitude_deg}, {"lon", o.longitude_deg}, {"h", o.height_m}};
+  return ctx.geodetic->to_json().value("geodetic_origin", nlohmann::json(nullptr));
+}
+
+void add_georeference(nlohmann::json& j, const MissionContext& ctx) {
+  j["geodetic_origin"] = origin_json(ctx);
+  j["georeference"] = ctx.geodetic ? ctx.geodetic->to_json() : nlohmann::json(nullptr);
 }
 
 }  // namespace
 
 std::string views_csv(const MissionContext& ctx) {
   const VisitIndex index = visit_index(ctx);
-  std::string out = "# reconplan views: ENU metres, yaw clockwise from north, pitch -90 = nadir\n";
+  std::string out = "# reconplan views: local metres, yaw clockwise from the local +y axis (heading_deg: true), pitch -90 = nadir\n";
   out += "id,x,y,z,yaw_deg,pitch_deg,flight,order";
-  if (ctx.geodetic) out += ",latitude_deg,longitude_deg,height_m";
+  if (ctx.geodetic) out += kGeoHeader;
   out += "\n";
   for (std::size_t i = 0; i < ctx.views.size(); ++i) {
     const ViewPose& v = ctx.views[i];
     out += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{}{}\n", i, v.position.x(), v.position.y(),
                        v.position.z(), v.yaw_deg, v.pitch_deg, index.flight[i], index.order[i],
-                       geo_columns(ctx, v.position));
+                       geo_columns(ctx, v.position, v.yaw_deg));
   }
   return out;
 }
@@ -68,23 +83,24 @@ nlohmann::json views_json(const MissionContext& ctx) {
     nlohmann::json j{{"id", i},           {"x", v.position.x()},       {"y", v.position.y()},
                      {"z", v.position.z()}, {"yaw_deg", v.yaw_deg},      {"pitch_deg", v.pitch_deg},
                      {"flight", index.flight[i]}, {"order", index.order[i]}};
-    add_geodetic(j, ctx, v.position);
+    add_geodetic(j, ctx, v.position, v.yaw_deg);
     views.push_back(std::move(j));
   }
-  return {{"frame", "local ENU metres; yaw clockwise from north; pitch -90 = nadir"},
-          {"geodetic_origin", origin_json(ctx)},
-          {"views", std::move(views)}};
+  nlohmann::json out{{"frame", "local metres; yaw clockwise from the local +y axis; pitch -90 = nadir"},
+                     {"views", std::move(views)}};
+  add_georeference(out, ctx);
+  return out;
 }
 
 std::string trajectory_csv(const MissionContext& ctx) {
-  std::string out = "# reconplan trajectory samples: ENU metres, yaw clockwise from north, pitch -90 = nadir\n";
+  std::string out = "# reconplan trajectory samples: local metres, yaw clockwise from the local +y axis (heading_deg: true), pitch -90 = nadir\n";
   out += "flight,x,y,z,yaw_deg,pitch_deg,distance_m,view";
-  if (ctx.geodetic) out += ",latitude_deg,longitude_deg,height_m";
+  if (ctx.geodetic) out += kGeoHeader;
   out += "\n";
   for (std::size_t f = 0; f < ctx.trajectory.flights.size(); ++f) {
     for (const PathSample& s : ctx.trajectory.flights[f].samples) {
       out += fmt::format("{},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{}{}\n", f + 1, s.position.x(), s.position.y(),
-                         s.position.z(), s.yaw_deg, s.pitch_deg, s.distance_m, s.view, geo_columns(ctx, s.position));
+                         s.position.z(), s.yaw_deg, s.pitch_deg, s.distance_m, s.view, geo_columns(ctx, s.position, s.yaw_deg));
     }
   }
   return out;
@@ -92,7 +108,7 @@ std::string trajectory_csv(const MissionContext& ctx) {
 
 nlohmann::json trajectory_json(const MissionContext& ctx) {
   nlohmann::json j = trajectory_to_json(ctx.trajectory);
-  j["geodetic_origin"] = origin_json(ctx);
+  add_georeference(j, ctx);
   j["camera"] = {{"name", ctx.camera.name},
                  {"sensor_width_mm", ctx.camera.sensor_width_mm},
                  {"sensor_height_mm", ctx.camera.sensor_height_mm},
@@ -109,7 +125,8 @@ nlohmann::json trajectory_json(const MissionContext& ctx) {
     for (auto& flight : j["flights"]) {
       for (auto& w : flight["waypoints"]) {
         const auto& p = w["position"];
-        add_geodetic(w, ctx, Vec3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()));
+        add_geodetic(w, ctx, Vec3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()),
+                     w["yaw_deg"].get<double>());
       }
     }
   }

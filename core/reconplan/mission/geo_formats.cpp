@@ -9,9 +9,9 @@
 namespace reconplan {
 namespace {
 
-const EnuConverter& require_geodetic(const MissionContext& ctx, const char* format) {
+const GeodeticFrame& require_geodetic(const MissionContext& ctx, const char* format) {
   if (ctx.geodetic == nullptr) {
-    throw Error(std::string(format) + " needs a geodetic origin (mission.geodetic_origin); a programming error: "
+    throw Error(std::string(format) + " needs a georeferenced input or mission.geodetic_origin; a programming error: "
                 "callers skip geodetic formats without one");
   }
   return *ctx.geodetic;
@@ -24,10 +24,18 @@ const Flight& flight_at(const MissionContext& ctx, std::size_t flight) {
   return ctx.trajectory.flights[flight];
 }
 
-double relative_altitude(const MissionContext& ctx, const Vec3d& p) { return p.z() - ctx.trajectory.home_ground_z; }
+// Height above the take-off point, as the autopilots and Litchi count it: the difference of the
+// orthometric heights (exact whatever the frame; z differences are not, e.g. on a tangent plane).
+double relative_altitude(const MissionContext& ctx, const Vec3d& p) {
+  const Vec3d& home = ctx.trajectory.home;
+  return ctx.geodetic->orthometric_height(p) -
+         ctx.geodetic->orthometric_height(Vec3d(home.x(), home.y(), ctx.trajectory.home_ground_z));
+}
 
-// Heading for the autopilots: [0, 360).
-double heading(double yaw_deg) { return wrap_yaw_deg(yaw_deg); }
+// Heading for the autopilots: the true bearing at the point, [0, 360).
+double heading(const MissionContext& ctx, const Vec3d& p, double yaw_deg) {
+  return ctx.geodetic->true_heading_deg(p, yaw_deg);
+}
 
 nlohmann::json item(int& sequence, int command, int frame, const std::vector<nlohmann::json>& params,
                     std::optional<double> altitude = std::nullopt) {
@@ -46,7 +54,7 @@ const nlohmann::json kNull = nullptr;
 }  // namespace
 
 nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, QgcFlavour flavour) {
-  const EnuConverter& geo = require_geodetic(ctx, "the QGroundControl plan");
+  const GeodeticFrame& geo = require_geodetic(ctx, "the QGroundControl plan");
   const Flight& flight = flight_at(ctx, flight_index);
   const bool px4 = flavour == QgcFlavour::Px4;
   nlohmann::json items = nlohmann::json::array();
@@ -65,7 +73,7 @@ nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, Qgc
     const double alt = relative_altitude(ctx, w.position);
     const bool view = w.kind == WaypointKind::View;
     // PX4 turns the vehicle to param 4 at each waypoint; ArduPilot ignores it (CONDITION_YAW below).
-    const nlohmann::json yaw = px4 ? nlohmann::json(heading(w.yaw_deg)) : kNull;
+    const nlohmann::json yaw = px4 ? nlohmann::json(heading(ctx, w.position, w.yaw_deg)) : kNull;
     items.push_back(item(seq, mav::kCmdNavWaypoint, mav::kFrameGlobalRelativeAlt,
                          {view ? ctx.hold_s : 0.0, 0, 0, yaw, g.latitude_deg, g.longitude_deg, alt}, alt));
     if (!view) continue;
@@ -76,7 +84,7 @@ nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, Qgc
     } else {
       // Absolute heading, default rate, shortest direction, absolute angle.
       items.push_back(item(seq, mav::kCmdConditionYaw, mav::kFrameMission,
-                           {heading(w.yaw_deg), 0, 0, 0, 0, 0, 0}));
+                           {heading(ctx, w.position, w.yaw_deg), 0, 0, 0, 0, 0, 0}));
       items.push_back(item(seq, mav::kCmdDoMountControl, mav::kFrameMission,
                            {w.pitch_deg, 0.0, 0.0, 0, 0, 0, mav::kMountModeMavlinkTargeting}));
     }
@@ -87,7 +95,9 @@ nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, Qgc
   items.push_back(item(seq, mav::kCmdNavLand, mav::kFrameGlobalRelativeAlt,
                        {0, 0, 0, kNull, home_geo.latitude_deg, home_geo.longitude_deg, 0.0}, 0.0));
 
-  const Geodetic ground = geo.to_geodetic(Vec3d(home.x(), home.y(), ctx.trajectory.home_ground_z));
+  const Vec3d ground_point(home.x(), home.y(), ctx.trajectory.home_ground_z);
+  const Geodetic ground = geo.to_geodetic(ground_point);
+  const double ground_amsl = geo.orthometric_height(ground_point);  // QGC: AMSL
   nlohmann::json polygons = nlohmann::json::array();
   if (ctx.geofence) {
     nlohmann::json polygon = nlohmann::json::array();
@@ -109,21 +119,23 @@ nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, Qgc
             {"cruiseSpeed", ctx.max_speed_mps},
             {"hoverSpeed", ctx.max_speed_mps},
             {"globalPlanAltitudeMode", 1},
-            {"plannedHomePosition", {ground.latitude_deg, ground.longitude_deg, ground.height_m}},
+            {"plannedHomePosition", {ground.latitude_deg, ground.longitude_deg, ground_amsl}},
             {"items", std::move(items)}}},
           {"geoFence", {{"version", 2}, {"circles", nlohmann::json::array()}, {"polygons", std::move(polygons)}}},
           {"rallyPoints", {{"version", 2}, {"points", nlohmann::json::array()}}}};
 }
 
 std::string kml_document(const MissionContext& ctx) {
-  const EnuConverter& geo = require_geodetic(ctx, "KML");
+  const GeodeticFrame& geo = require_geodetic(ctx, "KML");
+  // altitudeMode absolute: metres above sea level, i.e. orthometric heights.
   auto coordinates = [&](const Vec3d& p) {
     const Geodetic g = geo.to_geodetic(p);
-    return fmt::format("{:.9f},{:.9f},{:.3f}", g.longitude_deg, g.latitude_deg, g.height_m);
+    return fmt::format("{:.9f},{:.9f},{:.3f}", g.longitude_deg, g.latitude_deg, geo.orthometric_height(p));
   };
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>reconplan mission</name>\n";
+      "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>reconplan mission</name>\n" +
+      fmt::format("<description>heights above sea level: {}</description>\n", geo.orthometric_datum());
   for (std::size_t f = 0; f < ctx.trajectory.flights.size(); ++f) {
     const Flight& flight = ctx.trajectory.flights[f];
     out += fmt::format("<Placemark>\n<name>flight {}</name>\n<description>{} images, {:.0f} m, {:.1f} min</description>\n",
@@ -141,7 +153,7 @@ std::string kml_document(const MissionContext& ctx) {
       out += fmt::format(
           "<Placemark>\n<name>view {}</name>\n<description>flight {}, yaw {:.1f} deg, pitch {:.1f} deg</description>\n"
           "<Point>\n<altitudeMode>absolute</altitudeMode>\n<coordinates>{}</coordinates>\n</Point>\n</Placemark>\n",
-          v, f + 1, wrap_yaw_deg(view.yaw_deg), view.pitch_deg, coordinates(view.position));
+          v, f + 1, geo.true_heading_deg(view.position, view.yaw_deg), view.pitch_deg, coordinates(view.position));
     }
   }
   out += "</Folder>\n</Document>\n</kml>\n";
@@ -149,7 +161,10 @@ std::string kml_document(const MissionContext& ctx) {
 }
 
 nlohmann::json geojson_document(const MissionContext& ctx) {
-  const EnuConverter& geo = require_geodetic(ctx, "GeoJSON");
+  const GeodeticFrame& geo = require_geodetic(ctx, "GeoJSON");
+  if (!geo.has_ellipsoidal_heights()) {
+    throw Error("GeoJSON needs ellipsoidal heights (RFC 7946): " + geo.ellipsoidal_unavailable());
+  }
   auto position = [&](const Vec3d& p) {
     const Geodetic g = geo.to_geodetic(p);
     return nlohmann::json::array({g.longitude_deg, g.latitude_deg, g.height_m});
@@ -172,7 +187,7 @@ nlohmann::json geojson_document(const MissionContext& ctx) {
                           {"geometry", {{"type", "Point"}, {"coordinates", position(view.position)}}},
                           {"properties",
                            {{"kind", "camera"}, {"view", v}, {"flight", f + 1},
-                            {"yaw_deg", wrap_yaw_deg(view.yaw_deg)}, {"pitch_deg", view.pitch_deg}}}});
+                            {"yaw_deg", geo.true_heading_deg(view.position, view.yaw_deg)}, {"pitch_deg", view.pitch_deg}}}});
     }
   }
   return {{"type", "FeatureCollection"}, {"features", std::move(features)}};
@@ -196,7 +211,7 @@ const std::vector<std::string>& litchi_header() {
 }
 
 std::vector<std::string> litchi_csv(const MissionContext& ctx, std::size_t flight_index) {
-  const EnuConverter& geo = require_geodetic(ctx, "Litchi CSV");
+  const GeodeticFrame& geo = require_geodetic(ctx, "Litchi CSV");
   const Flight& flight = flight_at(ctx, flight_index);
   std::string header;
   for (const auto& h : litchi_header()) header += (header.empty() ? "" : ",") + h;
@@ -213,8 +228,8 @@ std::vector<std::string> litchi_csv(const MissionContext& ctx, std::size_t fligh
       actions.emplace_back(1, 0);
     }
     while (actions.size() < 15) actions.emplace_back(-1, 0);
-    std::string row = fmt::format("{:.9f},{:.9f},{:.2f},{:.1f},0,0,2,{:.1f}", g.latitude_deg, g.longitude_deg,
-                                  relative_altitude(ctx, w.position), heading(w.yaw_deg), w.pitch_deg);
+    std::string row = fmt::format("{:.9f},{:.9f},{:.3f},{:.3f},0,0,2,{:.1f}", g.latitude_deg, g.longitude_deg,
+                                  relative_altitude(ctx, w.position), heading(ctx, w.position, w.yaw_deg), w.pitch_deg);
     for (const auto& [type, param] : actions) row += fmt::format(",{},{}", type, param);
     row += fmt::format(",0,{:.1f},0,0,0,0,-1,-1\n", ctx.max_speed_mps);
     rows.push_back(std::move(row));

@@ -2,9 +2,11 @@
 // The mission file formats, each a pure function from the plan to the file's text (written by
 // plan_missions / write_missions, and parsed back field by field in tests/mission).
 //
-// Altitudes: ENU z is metres above the geodetic origin's height. QGroundControl (frame 3,
-// MAV_FRAME_GLOBAL_RELATIVE_ALT) and Litchi (altitude mode 0) use metres above the take-off
-// point, i.e. z − home_ground_z; KML and GeoJSON use ellipsoidal heights.
+// Positions go through ctx.geodetic (geodetic.h): WGS 84 latitude/longitude, exact. Heights
+// (docs/conventions.md): QGroundControl (frame 3, MAV_FRAME_GLOBAL_RELATIVE_ALT) and Litchi
+// (altitude mode 0) use metres above the take-off point (orthometric height − that of the home
+// ground), QGC's plannedHomePosition and KML (altitudeMode absolute) orthometric heights (above
+// sea level), GeoJSON ellipsoidal heights (RFC 7946). Headings are true bearings at each point.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,7 +25,7 @@ struct MissionContext {
   const std::vector<ViewPose>& views;
   const Trajectory& trajectory;
   Camera camera;
-  const EnuConverter* geodetic = nullptr;  ///< null: ENU only
+  const GeodeticFrame* geodetic = nullptr;  ///< null: local coordinates only
   std::optional<Box3d> geofence{};          ///< the airspace bounds (ENU), if known
   double max_speed_mps = 5.0;
   double hold_s = 0.0;
@@ -48,7 +50,8 @@ inline constexpr int kTypeQuadrotor = 2;
 inline constexpr int kMountModeMavlinkTargeting = 2;
 }  // namespace mav
 
-// ENU outputs (geodetic columns added when ctx.geodetic is set).
+// Local outputs (latitude, longitude, ellipsoidal and orthometric height and true heading columns
+// added when ctx.geodetic is set; the ellipsoidal height is empty/null where it is unavailable).
 std::string views_csv(const MissionContext& ctx);
 nlohmann::json views_json(const MissionContext& ctx);
 std::string trajectory_csv(const MissionContext& ctx);
@@ -59,7 +62,8 @@ std::string colmap_cameras_txt(const Camera& camera);
 std::string colmap_images_txt(const MissionContext& ctx, std::string_view image_extension = ".jpg");
 std::string colmap_points3d_txt();
 
-// Geodetic outputs: throw Error if ctx.geodetic is null (callers skip them instead).
+// Geodetic outputs: throw Error if ctx.geodetic is null (callers skip them instead); GeoJSON also
+// if the frame has no ellipsoidal heights (a missing geoid grid).
 nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight, QgcFlavour flavour);
 std::string kml_document(const MissionContext& ctx);
 nlohmann::json geojson_document(const MissionContext& ctx);

@@ -43,6 +43,7 @@ void MissionOptions::check() const {
     if (f != "px4" && f != "ardupilot") throw ConfigError("mission.flavour: unknown flavour '" + f + "' (px4, ardupilot, both)");
   }
   if (geodetic_origin) geodetic_origin->check();
+  check_vertical_datum(vertical_datum);
 }
 
 MissionOptions MissionOptions::from_config(const ConfigNode& section) {
@@ -51,11 +52,20 @@ MissionOptions MissionOptions::from_config(const ConfigNode& section) {
   schema.text("colmap_image_extension", ".jpg")
       .one_of({".jpg", ".JPG", ".jpeg", ".JPEG", ".png", ".PNG", ".tif", ".TIF", ".tiff", ".TIFF", ".dng", ".DNG"})
       .describe("extension of the photo files named in colmap/images.txt (view_NNNNN<extension>)");
+  schema.text("vertical_datum", "auto")
+      .describe("heights of an input whose CRS has no vertical datum (and of geodetic_origin.h): auto (EGM96 for a "
+                "CRS, ellipsoidal for geodetic_origin), ellipsoidal, egm96, egm2008 or EPSG:<vertical CRS code>");
   const ParameterSet params = bind_parameters(schema, section, "mission", {"geodetic_origin", "formats"});
   MissionOptions o;
   const std::string flavour = params.get_string("flavour");
   o.flavours = flavour == "both" ? std::vector<std::string>{"px4", "ardupilot"} : std::vector<std::string>{flavour};
   o.colmap_image_extension = params.get_string("colmap_image_extension");
+  o.vertical_datum = params.get_string("vertical_datum");
+  try {
+    check_vertical_datum(o.vertical_datum);
+  } catch (const ConfigError& e) {
+    params.fail("vertical_datum", e.what());
+  }
   if (!section.is_map()) return o;
 
   if (const ConfigNode* formats = section.find("formats")) {
@@ -84,7 +94,7 @@ MissionOptions MissionOptions::from_config(const ConfigNode& section) {
       ParameterSchema os;
       os.required("lat", ParamType::Real).range(-90, 90).with_unit("deg").describe("latitude of ENU (0,0,0)");
       os.required("lon", ParamType::Real).range(-180, 180).with_unit("deg").describe("longitude of ENU (0,0,0)");
-      os.real("h", 0.0).with_unit("m").describe("ellipsoidal height of ENU z = 0");
+      os.real("h", 0.0).with_unit("m").describe("height of local z = 0: ellipsoidal, or in mission.vertical_datum when set");
       const ParameterSet op = bind_parameters(os, *origin, "mission.geodetic_origin");
       o.geodetic_origin = GeodeticOrigin{op.get_real("lat"), op.get_real("lon"), op.get_real("h")};
     }

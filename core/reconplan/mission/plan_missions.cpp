@@ -64,23 +64,64 @@ nlohmann::json MissionSummary::to_json() const {
           {"home", {trajectory.home.x(), trajectory.home.y(), trajectory.home.z()}},
           {"details", trajectory.details},
           {"files", std::move(written)},
-          {"skipped_formats", skipped}};
+          {"skipped_formats", skipped},
+          {"georeference", georeference}};
+}
+
+std::unique_ptr<GeodeticFrame> resolve_geodetic_frame(const MissionOptions& mission, const proxy::Georeference* input_crs,
+                                                      std::vector<std::string>& warnings) {
+  if (input_crs != nullptr && input_crs->known()) {
+    if (mission.geodetic_origin) {
+      warnings.push_back("mission.geodetic_origin is ignored: the input is georeferenced (" + input_crs->crs_name +
+                         "); positions come from its CRS");
+    }
+    try {
+      return make_crs_frame(*input_crs, mission.vertical_datum);
+    } catch (const InputError& e) {
+      warnings.push_back(std::string("no latitude/longitude: ") + e.what());
+      return nullptr;
+    }
+  }
+  if (mission.geodetic_origin) return make_tangent_plane_frame(*mission.geodetic_origin, mission.vertical_datum);
+  return nullptr;
 }
 
 MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajectory& trajectory, const Camera& camera,
                               const MissionOptions& mission, const FlightOptions& flights,
-                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir) {
+                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir,
+                              const proxy::Georeference* input_crs) {
+  mission.check();
+  std::vector<std::string> warnings;
+  const std::unique_ptr<GeodeticFrame> frame = resolve_geodetic_frame(mission, input_crs, warnings);
+  return write_missions(views, trajectory, camera, mission, flights, geofence, out_dir, frame.get(), std::move(warnings));
+}
+
+MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajectory& trajectory, const Camera& camera,
+                              const MissionOptions& mission, const FlightOptions& flights,
+                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir,
+                              const GeodeticFrame* frame, std::vector<std::string> warnings) {
   mission.check();
   MissionSummary summary;
   summary.trajectory = trajectory;
-  std::optional<EnuConverter> converter;
-  if (mission.geodetic_origin) converter.emplace(*mission.geodetic_origin);
-  const MissionContext ctx{views, trajectory, camera, converter ? &*converter : nullptr, geofence,
-                           flights.max_speed_mps, flights.waypoint_hold_s};
+  if (frame) {
+    for (const auto& w : frame->warnings()) warnings.push_back(w);
+    summary.georeference = frame->to_json();
+  }
+  for (const auto& w : warnings) spdlog::warn("mission: {}", w);
+  const MissionContext ctx{views, trajectory, camera, frame, geofence, flights.max_speed_mps, flights.waypoint_hold_s};
   FileWriter out(out_dir);
+  const std::string georeference_text = frame ? summary.georeference.dump(1) + "\n" : std::string();
+  if (frame) out.write("georeference.json", georeference_text);
   for (const std::string& format : mission.formats) {
-    if (MissionOptions::needs_geodetic(format) && !converter) {
-      summary.skipped.push_back(format + ": needs mission.geodetic_origin (lat, lon, h)");
+    if (MissionOptions::needs_geodetic(format) && !frame) {
+      summary.skipped.push_back(format +
+                                ": needs latitude/longitude: a georeferenced input (CityJSON referenceSystem, GeoTIFF "
+                                "CRS, or proxy.crs for PLY/OBJ/OFF and point clouds) or mission.geodetic_origin "
+                                "{lat, lon, h}");
+      continue;
+    }
+    if (format == "geojson" && !frame->has_ellipsoidal_heights()) {
+      summary.skipped.push_back("geojson: needs WGS 84 ellipsoidal heights (RFC 7946): " + frame->ellipsoidal_unavailable());
       continue;
     }
     if (format == "views_csv") {
@@ -95,6 +136,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
       out.write("colmap/cameras.txt", colmap_cameras_txt(camera));
       out.write("colmap/images.txt", colmap_images_txt(ctx, mission.colmap_image_extension));
       out.write("colmap/points3D.txt", colmap_points3d_txt());
+      if (frame) out.write("colmap/georeference.json", georeference_text);
     } else if (format == "qgc") {
       for (std::size_t f = 0; f < trajectory.flights.size(); ++f) {
         for (const std::string& flavour : mission.flavours) {
@@ -117,7 +159,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
       }
     }
   }
-  for (const auto& s : summary.skipped) spdlog::info("mission: skipped {}", s);
+  for (const auto& s : summary.skipped) spdlog::warn("mission: skipped {}", s);
   summary.files = std::move(out.files);
   spdlog::info("mission: wrote {} files to {}", summary.files.size(), out_dir.string());
   return summary;
@@ -125,7 +167,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
 
 MissionSummary plan_missions(const std::vector<ViewPose>& views, const TourResult& tour, const Airspace* airspace,
                              const Camera& camera, const PlanMissionOptions& options,
-                             const std::filesystem::path& out_dir) {
+                             const std::filesystem::path& out_dir, const proxy::Georeference* input_crs) {
   if (views.empty()) throw InputError("mission: no views to plan flights for");
   if (tour.legs.empty() || tour.legs.front().empty()) throw InputError("mission: the tour has no legs (was it solved?)");
   options.mission.check();
@@ -133,7 +175,7 @@ MissionSummary plan_missions(const std::vector<ViewPose>& views, const TourResul
   const Trajectory trajectory = plan_trajectory(views, tour, airspace, home, options.trajectory, options.flights);
   std::optional<Box3d> geofence;
   if (airspace != nullptr) geofence = airspace->bounds();
-  return write_missions(views, trajectory, camera, options.mission, options.flights, geofence, out_dir);
+  return write_missions(views, trajectory, camera, options.mission, options.flights, geofence, out_dir, input_crs);
 }
 
 }  // namespace reconplan

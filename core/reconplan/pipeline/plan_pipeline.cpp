@@ -267,7 +267,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     stages.run("missions", [&] {
       const MissionOptions mission = MissionOptions::from_config(section(root, "mission"));
       const MissionSummary written =
-          write_missions(views, trajectory, camera, mission, flight_options, airspace->bounds(), out);
+          write_missions(views, trajectory, camera, mission, flight_options, airspace->bounds(), out, &proxy.georeference);
       nlohmann::json list = nlohmann::json::array();
       for (const auto& f : written.files) list.push_back(f.string());
       files["missions"] = list;

@@ -16,6 +16,12 @@ nlohmann::json Georeference::to_json() const {
   return j;
 }
 
+std::string Georeference::definition() const {
+  if (!wkt.empty()) return wkt;
+  if (epsg != 0) return "EPSG:" + std::to_string(epsg);
+  return crs_name;
+}
+
 int parse_epsg_code(const std::string& crs_name) {
   static const std::regex patterns[] = {
       std::regex(R"(^\s*EPSG\s*:\s*(\d+)\s*$)", std::regex::icase),

@@ -2,9 +2,10 @@
 // Where the local frame of a proxy lies on Earth. The planner works in local metres (x east,
 // y north, z up) around `origin`; inputs in a projected reference system (a DSM in UTM, a CityJSON
 // model in RD New) are shifted by `origin` so that single-precision meshes keep millimetres.
-// Mission writers convert back with to_crs() and then to latitude/longitude/height with PROJ or
-// GeographicLib, using `epsg` or `wkt`. Note the local axes are the CRS's grid axes (easting,
-// northing), which differ from true ENU by the grid convergence (< 2° within a UTM zone).
+// Mission writers convert back with to_crs() and then to WGS 84 latitude/longitude/height with PROJ
+// (reconplan/mission/geodetic.h), using definition(). Note the local axes are the CRS's grid axes
+// (easting, northing), which differ from true north by the grid convergence (several degrees at
+// the edge of a UTM zone); the mission writers correct headings for it.
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,10 +17,12 @@ namespace reconplan::proxy {
 struct Georeference {
   int epsg = 0;               ///< EPSG code of the horizontal (or compound) CRS; 0 if unknown
   std::string wkt;            ///< WKT of the CRS where the input had one (DSM rasters); else empty
-  std::string crs_name;       ///< the reference system as the input wrote it (e.g. a CityJSON URL)
+  std::string crs_name;       ///< the reference system as the input wrote it (a CityJSON URL, proxy.crs)
   Vec3d origin = Vec3d::Zero();  ///< CRS coordinates of the local origin (local = crs − origin)
 
-  bool known() const { return epsg != 0 || !wkt.empty(); }
+  bool known() const { return epsg != 0 || !wkt.empty() || !crs_name.empty(); }
+  /// The CRS as PROJ reads it: the WKT, else EPSG:<code>, else the name as written.
+  std::string definition() const;
   Vec3d to_crs(const Vec3d& local) const { return local + origin; }
   Vec3d to_local(const Vec3d& crs) const { return crs - origin; }
   nlohmann::json to_json() const;

@@ -142,10 +142,11 @@ void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
   // Clouds in projected coordinates are moved near the origin (their float precision is already
   // what the file gave, but the mesh should not lose more).
   if (std::max(lo.head<2>().cwiseAbs().maxCoeff(), hi.head<2>().cwiseAbs().maxCoeff()) > 1e5) {
-    proxy.georeference.origin = local_origin_for(lo, hi);
-    for (Vec3f& p : points) p = (p.cast<double>() - proxy.georeference.origin).cast<float>();
-    lo -= proxy.georeference.origin;
-    hi -= proxy.georeference.origin;
+    const Vec3d shift = local_origin_for(lo, hi);
+    for (Vec3f& p : points) p = (p.cast<double>() - shift).cast<float>();
+    lo -= shift;
+    hi -= shift;
+    proxy.georeference.origin += shift;  // after the file's own offset (proxy.crs_offset)
   }
   const Vec2d extent = (hi - lo).head<2>();
   if (!(extent.x() > 1e-6) || !(extent.y() > 1e-6))
@@ -211,6 +212,22 @@ void dsm_proxy(const ProxyOptions& options, Proxy& proxy) {
   height_map_proxy(std::move(map), options, options.median_filter, options.fill_holes, proxy);
 }
 
+
+/// proxy.crs and proxy.crs_offset: the reference system of an input that has none of its own (or
+/// a wrong one).
+void apply_crs_option(const ProxyOptions& options, Proxy& proxy) {
+  if (options.source == ProxySource::Mesh || options.source == ProxySource::PointCloud)
+    proxy.georeference.origin = options.crs_offset;
+  if (options.crs.empty()) return;
+  if (proxy.georeference.known() && proxy.georeference.definition() != options.crs)
+    spdlog::warn("proxy: the input's reference system {} is replaced by proxy.crs = {}",
+                 proxy.georeference.crs_name.empty() ? proxy.georeference.definition() : proxy.georeference.crs_name,
+                 options.crs);
+  proxy.georeference.crs_name = options.crs;
+  proxy.georeference.epsg = parse_epsg_code(options.crs);
+  proxy.georeference.wkt.clear();
+}
+
 }  // namespace
 
 const char* proxy_source_name(ProxySource source) {
@@ -221,6 +238,9 @@ const char* proxy_source_name(ProxySource source) {
 
 void ProxyOptions::check() const {
   auto bad = [](const std::string& field, const std::string& why) { throw ConfigError("proxy: " + field + " " + why); };
+  if (!crs_offset.allFinite()) bad("crs_offset", "must be three finite numbers");
+  if (crs_offset != Vec3d::Zero() && source != ProxySource::Mesh && source != ProxySource::PointCloud)
+    bad("crs_offset", "applies to mesh and point_cloud inputs only (a dsm or cityjson is in CRS coordinates)");
   if (source != ProxySource::NadirCapture && path.empty())
     bad("path", std::string("is required for source ") + proxy_source_name(source));
   if (!(cell_size_m >= 0)) bad("cell_size_m", "must be >= 0 (0: automatic)");
@@ -251,6 +271,10 @@ ParameterSchema proxy_schema() {
   s.real("ground_margin_m", 10.0).range(0.0, 10000.0).with_unit("m")
       .describe("cityjson: the ground plane extends this far beyond the buildings");
   s.integer("max_cells", 50'000'000).range(1, 2'000'000'000).describe("largest height map allowed (memory guard)");
+  s.text("crs", "").describe("reference system of the input (EPSG:32631, EPSG:32631+5773, a WKT): needed by mesh and "
+                             "point_cloud inputs for lat/lon missions; replaces a dsm's or cityjson's own");
+  s.real_list("crs_offset", {0.0, 0.0, 0.0}).with_unit("m")
+      .describe("mesh, point_cloud: CRS coordinates of the file's (0, 0, 0), for models exported with an offset");
   return s;
 }
 
@@ -278,6 +302,13 @@ ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::pa
   o.remesh = params.get_bool("remesh");
   o.ground_margin_m = params.get_real("ground_margin_m");
   o.max_cells = params.get_int("max_cells");
+  o.crs = params.get_string("crs");
+  const std::vector<double>& offset = params.get_real_list("crs_offset");
+  if (offset.size() != 3) params.fail("crs_offset", "proxy.crs_offset needs three numbers [x, y, z] (CRS metres)");
+  o.crs_offset = Vec3d(offset[0], offset[1], offset[2]);
+  if (o.crs_offset != Vec3d::Zero() && o.source != ProxySource::Mesh && o.source != ProxySource::PointCloud)
+    params.fail("crs_offset", "proxy.crs_offset applies to mesh and point_cloud inputs only (a " + source +
+                                  " is in CRS coordinates already)");
   o.check();
   return o;
 }
@@ -296,12 +327,15 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
       nadir_capture(*scene, options, proxy);
       break;
     case ProxySource::PointCloud:
+      apply_crs_option(options, proxy);
       point_cloud_proxy(options, proxy);
       break;
     case ProxySource::Dsm:
       dsm_proxy(options, proxy);
+      apply_crs_option(options, proxy);
       break;
     case ProxySource::Mesh:
+      apply_crs_option(options, proxy);
       mesh_proxy(read_mesh(options.path), options, options.path.string(), proxy);
       break;
     case ProxySource::CityJson: {
@@ -314,6 +348,7 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
                                       {"surfaces", model.surfaces},   {"skipped_surfaces", model.skipped_surfaces},
                                       {"lods", model.lods_available}, {"lod", options.lod.empty() ? "highest" : options.lod}};
       mesh_proxy(std::move(model.mesh), options, options.path.string(), proxy);
+      apply_crs_option(options, proxy);
       break;
     }
   }

@@ -20,6 +20,8 @@
 // | remesh          | bool | false         | mesh / cityjson: replace the input by its height-map proxy   |
 // | ground_margin_m | real | 10            | cityjson: the ground plane extends this far beyond buildings |
 // | max_cells       | int  | 50000000      | refuse height maps larger than this (memory guard)           |
+// | crs             | text | ""            | reference system of the input (EPSG:32631, EPSG:32631+5773, WKT): needed by mesh and point_cloud inputs for lat/lon missions; overrides a dsm's or cityjson's own |
+// | crs_offset      | list | [0, 0, 0]     | mesh, point_cloud: CRS coordinates of the file's (0, 0, 0) (a model exported with an offset) |
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -51,6 +53,8 @@ struct ProxyOptions {
   bool remesh = false;
   double ground_margin_m = 10;
   std::int64_t max_cells = 50'000'000;
+  std::string crs;                      ///< empty: the input's own (dsm, cityjson) or none
+  Vec3d crs_offset = Vec3d::Zero();     ///< mesh, point_cloud: CRS coordinates of the file's origin
 
   /// Throws ConfigError naming the bad field.
   void check() const;
