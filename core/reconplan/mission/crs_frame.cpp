@@ -91,7 +91,8 @@ class CrsFrame final : public GeodeticFrame {
 
     // Latitude and longitude: a ballpark horizontal transformation (no datum shift known) would
     // put every waypoint metres to hundreds of metres off. Refuse it.
-    const proj::Operation horizontal_op = proj::choose_operation(ctx_, horizontal.get(), wgs84_2d.get(), x, y, 0.0);
+    horizontal_op_ = proj::choose_operation(ctx_, horizontal.get(), wgs84_2d.get(), x, y, 0.0);
+    const proj::Operation& horizontal_op = horizontal_op_;
     double lon = x, lat = y, unused = 0.0;
     horizontal_op.transform(lon, lat, unused);
     const std::string better = proj::missing_grids(ctx_, horizontal.get(), wgs84_2d.get(), lon, lat);
@@ -112,6 +113,8 @@ class CrsFrame final : public GeodeticFrame {
 
     to_wgs84_ = proj::choose_operation(ctx_, source.get(), wgs84_3d.get(), x, y, z);
     if (to_wgs84_.ballpark) {
+      // Without the vertical grid PROJ may also fall back to a ballpark horizontal step in 3D
+      // (EPSG:2056+5728): latitude and longitude then come from the horizontal operation alone.
       const std::string missing = proj::missing_grids(ctx_, source.get(), wgs84_3d.get(), lon, lat);
       ellipsoidal_unavailable_ = fmt::format(
           "PROJ has no exact transformation of {} heights to WGS 84 ellipsoidal heights (only '{}', which takes them "
@@ -137,8 +140,12 @@ class CrsFrame final : public GeodeticFrame {
   Geodetic to_geodetic(const Vec3d& local) const override {
     double x = local.x() + georeference_.origin.x(), y = local.y() + georeference_.origin.y(),
            z = local.z() + georeference_.origin.z();
+    if (!has_ellipsoidal_heights()) {
+      horizontal_op_.transform(x, y, z);
+      return {y, x, std::numeric_limits<double>::quiet_NaN()};
+    }
     to_wgs84_.transform(x, y, z);
-    return {y, x, has_ellipsoidal_heights() ? z : std::numeric_limits<double>::quiet_NaN()};
+    return {y, x, z};
   }
 
   double orthometric_height(const Vec3d& local) const override {
@@ -178,6 +185,8 @@ class CrsFrame final : public GeodeticFrame {
               {"input_heights_from", heights_from_}}},
             {"transformation",
              {{"to_wgs84", to_wgs84_.name},
+              {"horizontal_to_wgs84", horizontal_op_.name},
+              {"latitude_longitude_from", has_ellipsoidal_heights() ? "to_wgs84" : "horizontal_to_wgs84"},
               {"to_wgs84_ballpark", to_wgs84_.ballpark},
               {"horizontal_accuracy_m", accuracy_json(horizontal_accuracy_m_)},
               {"to_orthometric", heights_are_orthometric_ ? std::string("none (the CRS's own heights)") : to_geoid_.name}}},
@@ -191,7 +200,8 @@ class CrsFrame final : public GeodeticFrame {
   proxy::Georeference georeference_;
   std::string vertical_datum_;
   proj::PjPtr crs_;
-  proj::Operation to_wgs84_;  ///< source CRS (with heights) → EPSG:4979
+  proj::Operation horizontal_op_;  ///< horizontal CRS → EPSG:4326, for lat/lon without ellipsoidal heights
+  proj::Operation to_wgs84_;       ///< source CRS (with heights) → EPSG:4979
   proj::Operation to_geoid_;  ///< EPSG:4979 → WGS 84 + EGM96 height, for ellipsoidal inputs
   bool heights_are_orthometric_ = false;
   std::string heights_from_;
