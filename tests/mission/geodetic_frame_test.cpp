@@ -75,7 +75,7 @@ TEST(GeodeticFrame, NapWithoutTheDutchGridHasNoEllipsoidalHeights) {
 TEST(GeodeticFrame, FramesRebuildFromTheirJson) {
   const auto frame = make_crs_frame(crs(2056, Vec3d(2'600'000, 1'200'000, 0)), "egm96");
   const auto back = frame_from_json(frame->to_json());
-  for (const Vec3d p : {Vec3d(0, 0, 500), Vec3d(9000, -4000, 1200)}) {
+  for (const Vec3d& p : {Vec3d(0, 0, 500), Vec3d(9000, -4000, 1200)}) {
     const Geodetic a = frame->to_geodetic(p), b = back->to_geodetic(p);
     EXPECT_DOUBLE_EQ(a.latitude_deg, b.latitude_deg);
     EXPECT_DOUBLE_EQ(a.longitude_deg, b.longitude_deg);
@@ -90,9 +90,11 @@ TEST(GeodeticFrame, FramesRebuildFromTheirJson) {
 TEST(GeodeticFrame, TangentPlaneHeadingsFollowTheMeridians) {
   const auto frame = make_tangent_plane_frame(GeodeticOrigin{60.0, 10.0, 100.0}, "auto");
   EXPECT_NEAR(frame->true_heading_deg(Vec3d::Zero(), 0.0), 0.0, 1e-6);
-  // 10 km east the local +y axis points west of that point's north by Δλ·sin φ ≈ 0.078°.
+  // 10 km east, that point's meridian leans toward the pole west of it: the local +y axis points
+  // east of its true north by about Δλ·sin φ (0.155°).
   const double dlon = frame->to_geodetic(Vec3d(10'000, 0, 0)).longitude_deg - 10.0;
-  EXPECT_NEAR(frame->true_heading_deg(Vec3d(10'000, 0, 0), 0.0), 360.0 - dlon * std::sin(M_PI / 3), 2e-3);
+  EXPECT_NEAR(frame->true_heading_deg(Vec3d(10'000, 0, 0), 0.0), dlon * std::sin(M_PI / 3), 2e-3);
+  EXPECT_NEAR(frame->true_heading_deg(Vec3d(-10'000, 0, 0), 0.0), 360.0 - dlon * std::sin(M_PI / 3), 2e-3);
   // h given in EGM96: the origin's ellipsoidal height is h + N.
   const auto egm = make_tangent_plane_frame(GeodeticOrigin{60.0, 10.0, 100.0}, "egm96");
   EXPECT_NEAR(egm->orthometric_height(Vec3d::Zero()), 100.0, 1e-6);

@@ -152,7 +152,8 @@ int run_proxy(const ProxyCommandOptions& o) {
               total_peak / 1048576.0);
   if (result.georeference.known())
     std::printf("georef       %s, origin (%.3f, %.3f, %.3f)\n",
-                result.georeference.epsg ? fmt::format("EPSG:{}", result.georeference.epsg).c_str() : "WKT",
+                result.georeference.epsg ? fmt::format("EPSG:{}", result.georeference.epsg).c_str()
+                : result.georeference.wkt.empty() ? result.georeference.crs_name.c_str() : "WKT",
                 result.georeference.origin.x(), result.georeference.origin.y(), result.georeference.origin.z());
   if (stats.contains("roof_distance")) {
     const auto& d = stats["roof_distance"];

@@ -86,6 +86,10 @@ class CrsFrame final : public GeodeticFrame {
                                    proj::name_of(crs_.get())));
     }
 
+    if (!horizontal || !source) {
+      throw InputError("PROJ cannot split the input's CRS " + proj::name_of(crs_.get()) +
+                       " into its horizontal and vertical parts; give it as an EPSG code (proxy.crs)");
+    }
     const proj::PjPtr wgs84_3d = proj::create(ctx_, "EPSG:4979", "WGS 84 (3D)");
     const proj::PjPtr wgs84_2d = proj::create(ctx_, "EPSG:4326", "WGS 84");
 

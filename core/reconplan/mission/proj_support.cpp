@@ -11,6 +11,9 @@ namespace reconplan::proj {
 
 Context::Context() : ctx_(proj_context_create()) {
   if (ctx_ == nullptr) throw Error("PROJ: cannot create a context (out of memory?)");
+  // PROJ would print each missing grid to stderr while listing candidates; the frame reports
+  // what is missing itself, once and with what to do.
+  proj_log_level(ctx_, PJ_LOG_NONE);
 }
 
 Context::~Context() { proj_context_destroy(ctx_); }
