@@ -58,7 +58,9 @@ class Reference:
     def geodetic(self, p):
         x, y, z = self.crs_point(p)
         if not self.ellipsoidal:
-            lon, lat = self.horizontal.transform(x, y)
+            # The height goes in too: a datum shift through geocentric coordinates depends on it
+            # (4 cm at 1500 m for CH1903+ -> WGS 84), and the input's height is the best there is.
+            lon, lat, _ = self.horizontal.transform(x, y, z)
             return lat, lon, None
         lon, lat, h = self.to_wgs84.transform(x, y, z)
         return lat, lon, h

@@ -121,7 +121,7 @@ class CrsFrame final : public GeodeticFrame {
       // (EPSG:2056+5728): latitude and longitude then come from the horizontal operation alone.
       const std::string missing = proj::missing_grids(ctx_, source.get(), wgs84_3d.get(), lon, lat);
       ellipsoidal_unavailable_ = fmt::format(
-          "PROJ has no exact transformation of {} heights to WGS 84 ellipsoidal heights (only '{}', which takes them "
+          "PROJ has no exact transformation from {} to WGS 84 ellipsoidal heights (only '{}', which takes them "
           "as ellipsoidal: tens of metres off){}; {}",
           orthometric_datum_, to_wgs84_.name, missing.empty() ? "" : ": " + missing, proj::grid_install_hint());
     }
