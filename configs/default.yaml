@@ -70,7 +70,8 @@ mission:
   formats: all                # views, trajectory, QGroundControl, KML, GeoJSON, Litchi, COLMAP
   flavour: px4                # px4, ardupilot (QGroundControl plans)
   colmap_image_extension: .jpg  # photo file names in colmap/images.txt (DJI cameras write .JPG)
-  # geodetic_origin: {lat: 47.3769, lon: 8.5417, h: 408}   # needed for lat/lon formats
+  vertical_datum: auto        # heights of a CRS without one: auto (EGM96, warned), ellipsoidal, egm96, EPSG:<code>
+  # geodetic_origin: {lat: 47.3769, lon: 8.5417, h: 408}   # lat/lon for inputs without a CRS (built-in scenes)
 
 plugins:
   paths: []                   # searched before RECONPLAN_PLUGIN_PATH and the install tree

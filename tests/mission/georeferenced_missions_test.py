@@ -200,17 +200,16 @@ def plan_cases(reconplan, work):
         out = os.path.join(work, name)
         with open(config, "w") as f:
             f.write(FAST_PLAN.format(source=source, path=path))
-        log = run([reconplan, "plan", config, "-o", out])
+        log = run([reconplan, "plan", "-c", config, "-o", out])
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
-        georeference = summary["stages"]["missions"]["result"]["georeference"] if "result" in summary["stages"].get(
-            "missions", {}) else summary["results"].get("missions", {}).get("georeference")
+        georeference = summary["results"]["missions"].get("georeference")
         with open(os.path.join(out, "georeference.json")) as f:
             written = json.load(f)
         # The reference's origin is what the reader chose (whole metres at the data's centre).
         case = dict(case, name=name, origin=written["origin"]["crs"])
         report = check.Report(name)
-        report.require(georeference is not None or "georeference" in json.dumps(summary), "summary.json: no georeference")
+        report.require(georeference == written, "summary.json: the georeference differs from georeference.json")
         trajectory, views = check.load_plan(out)
         ellipsoidal = case.get("ellipsoidal_available", True)
         check.check_outputs(out, trajectory, views, check.Reference(case), report, expect_geojson=ellipsoidal)
