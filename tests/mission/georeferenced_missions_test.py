@@ -6,9 +6,10 @@
 export: a synthetic plan whose views reach 10 km from the local origin, in several CRSs (UTM 31N
         at 7.5 E, far from its central meridian; UTM 40S with northings of 5e6 m; Swiss LV95; RD
         New + NAP; a tangent plane), written with `reconplan export` and checked file by file.
-plan:   `reconplan plan` on a GDAL-written GeoTIFF DSM (UTM 31N, no origin given) and on the
-        CityJSON sample with a referenceSystem (EPSG:7415): every lat/lon format and
-        georeference.json are written by default, and checked.
+plan:   `reconplan plan` on GDAL-written GeoTIFF DSMs (UTM 31N at 7.5 E; LV95 + LN02) and on the
+        CityJSON sample with a referenceSystem (EPSG:7415), no origin given: every lat/lon format
+        (GeoJSON only where ellipsoidal heights are known) and georeference.json are written by
+        default, and checked.
 Skips (exit 77) with a message if pyproj or GDAL's Python bindings are missing.
 """
 import json
@@ -148,8 +149,8 @@ def export_cases(reconplan, work):
     return ok
 
 
-def write_dsm(path, crs, origin, pixel=2.0, size=40):
-    """A GDAL GeoTIFF DSM: ground at 480 m with a 12 m block (EGM96 heights)."""
+def write_dsm(path, crs, origin, ground, pixel=2.0, size=40):
+    """A GDAL GeoTIFF DSM in `crs`: flat ground with a 12 m block in the middle."""
     from osgeo import gdal, osr
     driver = gdal.GetDriverByName("GTiff")
     ds = driver.Create(path, size, size, 1, gdal.GDT_Float32)
@@ -158,7 +159,7 @@ def write_dsm(path, crs, origin, pixel=2.0, size=40):
     srs.SetFromUserInput(crs)
     ds.SetProjection(srs.ExportToWkt())
     band = ds.GetRasterBand(1)
-    rows = [[492.0 if 14 <= i < 26 and 14 <= j < 26 else 480.0 for i in range(size)] for j in range(size)]
+    rows = [[ground + 12.0 if 14 <= i < 26 and 14 <= j < 26 else ground for i in range(size)] for j in range(size)]
     import array
     band.WriteRaster(0, 0, size, size, array.array("f", [v for row in rows for v in row]).tobytes())
     ds.FlushCache()
@@ -186,7 +187,11 @@ def plan_cases(reconplan, work):
     ok = True
     origin = utm_origin("EPSG:32631", 7.5, 47.0)
     dsm = os.path.join(work, "dsm_utm31n.tif")
-    write_dsm(dsm, "EPSG:32631", origin)
+    write_dsm(dsm, "EPSG:32631", origin, 480.0)
+    # Swiss LV95 + LN02 heights (as swisstopo's DSMs): a compound CRS in the GeoTIFF; the Swiss
+    # geoid grid is not in Debian's proj-data, so no GeoJSON, the rest exact.
+    dsm_lv95 = os.path.join(work, "dsm_lv95_ln02.tif")
+    write_dsm(dsm_lv95, "EPSG:2056+5728", utm_origin("EPSG:2056", 7.05, 46.25), 1500.0)
     city = os.path.join(work, "rotterdam_7415.city.json")
     with open(os.path.join(REPO, "tests", "data", "cityjson", "rotterdam_subset.json")) as f:
         model = json.load(f)
@@ -195,6 +200,7 @@ def plan_cases(reconplan, work):
         json.dump(model, f)
     for name, source, path, case in [
             ("plan_dsm_utm31n", "dsm", dsm, {"kind": "crs", "crs": "EPSG:32631", "vertical": "EPSG:5773"}),
+            ("plan_dsm_lv95_ln02", "dsm", dsm_lv95, {"kind": "crs", "crs": "EPSG:2056+5728", "ellipsoidal_available": False}),
             ("plan_cityjson_7415", "cityjson", city, {"kind": "crs", "crs": "EPSG:7415", "ellipsoidal_available": False})]:
         config = os.path.join(work, name + ".yaml")
         out = os.path.join(work, name)
