@@ -5,7 +5,8 @@
 //   reconplan export out/default -o out/missions --set 'mission.formats=[qgc, kml]' --set mission.flavour=both
 // The plan's georeference (PLAN_DIR/georeference.json, else the one in trajectory.json) gives the
 // frame: the input's CRS or the geodetic origin it was planned with; a config's geodetic_origin
-// is used only for a plan that has neither.
+// is used only for a plan that has neither; a config's mission.vertical_datum (other than auto)
+// replaces the plan's.
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -83,6 +84,8 @@ int run_export(const ExportOptions& options) {
   std::unique_ptr<GeodeticFrame> frame;
   std::vector<std::string> warnings;
   if (georeference.is_object()) {
+    // A datum given now wins (e.g. after the warning that heights were taken as EGM96).
+    if (mission.mission.vertical_datum != "auto") georeference["vertical_datum_option"] = mission.mission.vertical_datum;
     frame = frame_from_json(georeference);
     spdlog::info("export: the plan's georeference ({})", georeference.value("kind", std::string()));
   } else {
