@@ -54,6 +54,10 @@ CASES = [
      "ellipsoidal_available": False},
     {"name": "rd_nap_7415_without_grid", "kind": "crs", "crs": "EPSG:7415", "vertical_option": "auto",
      "origin": [81000.0, 455000.0, 0.0], "ground": 1.0, "ellipsoidal_available": False, "grid_hint": "nlgeo2018"},
+    # The user answers the EGM96 warning: re-exported with the heights declared ellipsoidal.
+    {"name": "utm31n_reexported_ellipsoidal", "kind": "crs", "crs": "EPSG:32631", "vertical_option": "auto",
+     "export_set": ["mission.vertical_datum=ellipsoidal"], "vertical": "ellipsoidal",
+     "origin": utm_origin("EPSG:32631", 7.5, 47.0), "ground": 480.0},
     {"name": "tangent_plane", "kind": "tangent_plane", "vertical_option": "auto",
      "geodetic_origin": {"lat": 47.3769, "lon": 8.5417, "h": 408.0}, "ground": 0.0},
 ]
@@ -131,7 +135,10 @@ def export_cases(reconplan, work):
         with open(os.path.join(plan_dir, "georeference.json"), "w") as f:
             json.dump(georeference_input(case), f)
         out = os.path.join(plan_dir, "export")
-        log = run([reconplan, "export", plan_dir, "-o", out, "--set", "mission.flavour=both"])
+        command = [reconplan, "export", plan_dir, "-o", out, "--set", "mission.flavour=both"]
+        for setting in case.get("export_set", []):
+            command += ["--set", setting]
+        log = run(command)
         report = check.Report(case["name"])
         ellipsoidal = case.get("ellipsoidal_available", True)
         check.check_outputs(out, trajectory, views, check.Reference(case), report, expect_geojson=ellipsoidal)
@@ -143,7 +150,7 @@ def export_cases(reconplan, work):
             hint = case.get("grid_hint")
             report.require(hint is None or hint in log, f"the warning does not name the grid {hint}")
             report.require("PROJ_DATA" in log, "the warning does not say where to put the grid")
-        if case.get("vertical_option") == "auto" and case["kind"] == "crs" and "vertical" in case:
+        if case["kind"] == "crs" and case.get("vertical") == "EPSG:5773":
             report.require("has no vertical datum" in log, "no warning about the assumed EGM96 heights")
         ok &= print_report(report)
     return ok
