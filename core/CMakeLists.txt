@@ -64,7 +64,7 @@ function(reconplan_add_module)
   set_property(GLOBAL APPEND PROPERTY RECONPLAN_MODULE_TARGETS reconplan_${M_NAME})
 endfunction()
 
-set(RECONPLAN_UPPER_MODULES proxy planning trajectory mission benchmark pipeline)
+set(RECONPLAN_UPPER_MODULES proxy planning trajectory mission benchmark pipeline report)
 foreach(_module IN LISTS RECONPLAN_UPPER_MODULES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/reconplan/${_module}/CMakeLists.txt")
     add_subdirectory(reconplan/${_module})

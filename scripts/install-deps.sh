@@ -23,6 +23,8 @@ packages=(
   libcgal-dev                      # CGAL: proxy geometry
   libgdal-dev libgeographiclib-dev # GDAL, GeographicLib: rasters and geodetic mission export
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
+  libjs-three                      # three.js, compiled into report.html (the plan report's 3D view)
+  chromium python3                 # the report's browser test (tests/report) drives headless chromium
 )
 
 is_installed() {

@@ -9,6 +9,8 @@
 #include "reconplan/cli/command.h"
 #include "reconplan/cli/common.h"
 #include "reconplan/pipeline/plan_pipeline.h"
+#include "reconplan/report/plan_report.h"
+#include "reconplan/util/error.h"
 
 namespace reconplan::cli {
 namespace {
@@ -18,6 +20,18 @@ struct PlanCommandOptions {
   std::string output_dir;
 };
 
+/// report.html of the finished plan. The flight plan is complete without it, so a failure is
+/// reported and the command still succeeds; `reconplan report DIR` retries.
+std::filesystem::path write_report_of_plan(const std::filesystem::path& output_dir) {
+  try {
+    return report::write_plan_report(output_dir);
+  } catch (const Error& e) {
+    spdlog::error("report.html not written: {} (the plan's files are complete; retry with `reconplan report {}`)",
+                  e.what(), output_dir.string());
+    return {};
+  }
+}
+
 int run_plan_command(const PlanCommandOptions& o) {
   const ConfigNode root = load_config_from_options(o.config);
   PlanRunOptions options;
@@ -26,6 +40,7 @@ int run_plan_command(const PlanCommandOptions& o) {
   options.config_origin = describe_config_origin(o.config);
   spdlog::info("plan: config {}", options.config_origin);
   const PlanOutcome outcome = run_plan(root, options);
+  const std::filesystem::path report = write_report_of_plan(outcome.output_dir);
 
   const auto& results = outcome.summary["results"];
   std::cout << "\nreconplan plan finished in " << outcome.summary.value("total_seconds", 0.0) << " s\n";
@@ -47,6 +62,7 @@ int run_plan_command(const PlanCommandOptions& o) {
   for (const auto& [name, path] : outcome.summary["outputs"].items()) {
     if (path.is_string()) std::cout << "  " << name << ": " << path.get<std::string>() << '\n';
   }
+  if (!report.empty()) std::cout << "open the report in a browser: " << std::filesystem::absolute(report).string() << '\n';
   return 0;
 }
 
