@@ -134,7 +134,7 @@ class Page:
         return self.browser.send(method, params, self.session, timeout)
 
     def evaluate(self, expression):
-        result = self.send("Runtime.evaluate", {"expression": expression, "returnByValue": True})
+        result = self.send("Runtime.evaluate", {"expression": expression, "returnByValue": True, "awaitPromise": True})
         if "exceptionDetails" in result:
             fail("evaluating %s: %s" % (expression, result["exceptionDetails"]))
         return result["result"].get("value")

@@ -169,7 +169,7 @@ TEST(PlanReport, SyntheticPlanRoundTripsThroughThePage) {
   EXPECT_EQ(meta["views"]["count"], 3);
   EXPECT_EQ(meta["samples"]["count"], 10);
   EXPECT_EQ(meta["mesh"]["file"], "proxy.ply");
-  EXPECT_TRUE(meta["map"].is_null());  // not georeferenced
+  EXPECT_FALSE(meta.contains("map"));  // not georeferenced
   EXPECT_EQ(meta["summary"]["total_seconds"], 1.0);
 
   // view_poses: float32 x, y, z relative to the display origin, yaw, pitch.

@@ -126,7 +126,11 @@
     }
 
     panel.appendChild(el('h2', { text: 'Seconds per stage' }));
-    const stageRows = Object.keys(summary.stages || {}).map(function (name) {
+    // In pipeline order (summary.json's keys are sorted), stages of other versions after them.
+    const order = ['scene', 'proxy', 'airspace', 'engine', 'initial_views', 'optimize', 'tour', 'trajectory', 'missions'];
+    const rank = function (name) { const i = order.indexOf(name); return i < 0 ? order.length : i; };
+    const stageNames = Object.keys(summary.stages || {}).sort(function (a, b) { return rank(a) - rank(b) || (a < b ? -1 : 1); });
+    const stageRows = stageNames.map(function (name) {
       return el('tr', {}, [el('td', { text: name }), figureCell(summary, '/stages/' + name, function (v) { return fmt(v, 2); })]);
     });
     stageRows.push(el('tr', {}, [el('td', { text: 'total' }), figureCell(summary, '/total_seconds', function (v) { return fmt(v, 2); })]));
@@ -820,6 +824,7 @@
       };
       api.canvasRect = function () { const r = viewer.canvas.getBoundingClientRect(); return { x: r.left, y: r.top, width: r.width, height: r.height }; };
       api.loadMs = performance.now() - startMs;
+      api.readyAtMs = performance.now();  // since navigation start
       status.textContent = meta.samples.display_count + ' of ' + meta.samples.count + ' samples shown · ready in ' + (api.loadMs / 1000).toFixed(2) + ' s';
       api.ready = true;
       document.body.dataset.ready = '1';
