@@ -141,9 +141,13 @@ def main():
     with open(os.path.join(reference, "summary.json")) as f:
         reference_summary = json.load(f)
     plan = os.path.join(args.workdir, "plan_%d_views_%d_samples" % (args.views, args.samples))
-    started = time.time()
-    make_plan(plan, args.views, args.samples, reference_summary)
-    print("synthetic plan: %d views, %d samples in %s (%.1f s to write)" % (args.views, args.samples, plan, time.time() - started))
+    if not os.path.isfile(os.path.join(plan, "samples.ply")):
+        started = time.time()
+        make_plan(plan, args.views, args.samples, reference_summary)
+        print("synthetic plan: %d views, %d samples in %s (%.1f s to write)" % (args.views, args.samples, plan, time.time() - started))
+    else:
+        print("synthetic plan: %s (reused)" % plan)
+    print("load average: %.1f %.1f %.1f on %d cores" % (os.getloadavg() + (os.cpu_count(),)))
 
     started = time.time()
     subprocess.run([args.reconplan, "report", "-q", plan], check=True, stdout=subprocess.DEVNULL)
@@ -159,19 +163,22 @@ def main():
         browser = Browser(chromium, width, height)
         try:
             page = Page(browser, width, height)
-            started = time.time()
+            sent = time.time()
             page.send("Page.navigate", {"url": "file://" + os.path.abspath(report)}, timeout=120)
             while not page.evaluate("!!(window.reconplanReport && (window.reconplanReport.ready || window.reconplanReport.errors.length))"):
-                time.sleep(0.02)
-            # One more frame: the first render has been presented when this returns.
-            page.evaluate("new Promise(r => requestAnimationFrame(() => r(1)))")
-            wall_s = time.time() - started
-            state = page.evaluate("({ready: reconplanReport.ready, errors: reconplanReport.errors, readyAt: reconplanReport.readyAtMs, "
-                                  "script: reconplanReport.loadMs})")
-            errors = page.collect_errors()
-            print("run %d: navigation → interactive %.2f s (driver wall clock); page: ready %.2f s after navigation start, "
-                  "%.2f s in the report's script; errors: %s" % (run + 1, wall_s, state["readyAt"] / 1000, state["script"] / 1000,
-                                                                 state["errors"] + errors or "none"))
+                time.sleep(0.05)
+            page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(1))))")
+            state = page.evaluate("({errors: reconplanReport.errors, readyEpoch: reconplanReport.readyEpochMs, "
+                                  "readyAt: reconplanReport.readyAtMs, timings: reconplanReport.timingsMs})")
+            errors = state["errors"] + page.collect_errors()
+            t = state["timings"]
+            # The page's own clock: DevTools answers late while the page is busy, so the driver's
+            # polling would overstate the time.
+            print("run %d: navigate sent → interactive %.2f s, first frame drawn %.2f s after that "
+                  "(page: HTML read and parsed %.2f s, data decoded %.2f s, scene built %.2f s); errors: %s"
+                  % (run + 1, state["readyEpoch"] / 1000 - sent, t.get("first_frame", float("nan")) / 1000,
+                     (state["readyAt"] - t["data"] - t["scene"]) / 1000, t["data"] / 1000, t["scene"] / 1000,
+                     errors or "none"))
         finally:
             browser.close()
     return 0

@@ -13,7 +13,7 @@
 namespace reconplan::report {
 
 struct ReportOptions {
-  std::size_t max_display_samples = 400'000;
+  std::size_t max_display_samples = 250'000;
   std::size_t max_display_triangles = 400'000;
   std::size_t max_display_path_points = 200'000;
   MapLayerOptions map;

@@ -260,22 +260,30 @@
     const n = poses.length / 5;
     const tx = Math.tan(meta.camera.horizontal_fov_deg * DEG / 2), ty = Math.tan(meta.camera.vertical_fov_deg * DEG / 2);
     const positions = new Float32Array(n * 16 * 3), colors = new Float32Array(n * 16 * 3);
-    const corner = new THREE.Vector3(), corners = [new THREE.Vector3(), new THREE.Vector3(), new THREE.Vector3(), new THREE.Vector3()];
+    // Vertex order per view: apex and corner c for c = 0..3, then the rectangle's edges. Plain
+    // arithmetic (no vector objects per view): 10,000 views take milliseconds.
+    const signs = [-1, -1, 1, -1, 1, 1, -1, 1];
+    const order = [4, 0, 4, 1, 4, 2, 4, 3, 0, 1, 1, 2, 2, 3, 3, 0];
+    const points = new Float32Array(15);
     const color = new THREE.Color();
     let k = 0;
     for (let v = 0; v < n; ++v) {
-      const apex = new THREE.Vector3(poses[5 * v], poses[5 * v + 1], poses[5 * v + 2]);
-      const axes = viewAxes(poses[5 * v + 3], poses[5 * v + 4]);
-      const signs = [[-1, -1], [1, -1], [1, 1], [-1, 1]];
+      const yaw = poses[5 * v + 3] * DEG, pitch = poses[5 * v + 4] * DEG;
+      const fx = Math.cos(pitch) * Math.sin(yaw), fy = Math.cos(pitch) * Math.cos(yaw), fz = Math.sin(pitch);
+      const rx = Math.cos(yaw), ry = -Math.sin(yaw);  // right (horizontal); down = forward × right
+      const dx = -fz * ry, dy = fz * rx, dz = fx * ry - fy * rx;
+      const ax = poses[5 * v], ay = poses[5 * v + 1], az = poses[5 * v + 2];
       for (let c = 0; c < 4; ++c) {
-        corner.copy(axes.forward).addScaledVector(axes.right, signs[c][0] * tx).addScaledVector(axes.down, signs[c][1] * ty);
-        corners[c].copy(apex).addScaledVector(corner, length);
+        const sx = signs[2 * c] * tx, sy = signs[2 * c + 1] * ty;
+        points[3 * c] = ax + length * (fx + sx * rx + sy * dx);
+        points[3 * c + 1] = ay + length * (fy + sx * ry + sy * dy);
+        points[3 * c + 2] = az + length * (fz + sy * dz);
       }
-      const segments = [apex, corners[0], apex, corners[1], apex, corners[2], apex, corners[3],
-        corners[0], corners[1], corners[1], corners[2], corners[2], corners[3], corners[3], corners[0]];
+      points[12] = ax; points[13] = ay; points[14] = az;
       color.setHex(flightColor(flights[v]));
-      for (const p of segments) {
-        positions[3 * k] = p.x; positions[3 * k + 1] = p.y; positions[3 * k + 2] = p.z;
+      for (let i = 0; i < 16; ++i) {
+        const p = 3 * order[i];
+        positions[3 * k] = points[p]; positions[3 * k + 1] = points[p + 1]; positions[3 * k + 2] = points[p + 2];
         colors[3 * k] = color.r; colors[3 * k + 1] = color.g; colors[3 * k + 2] = color.b;
         ++k;
       }
@@ -392,7 +400,11 @@
     if (this.mesh) this.scene.add(this.mesh);
     this.samples = buildSamples(meta, buffers);
     if (this.samples) this.scene.add(this.samples);
-    const frustumLength = Math.max(0.5, Math.min(0.03 * this.extent, 0.25 * (meta.camera.max_view_distance_m || this.extent)));
+    // Frusta about as long as the views are apart (a footprint near the spacing): dense networks
+    // stay readable, sparse ones visible.
+    const viewCount = Math.max(1, buffers.view_poses.length / 5);
+    const spacing = Math.sqrt(Math.max(1, size.x * size.y) / viewCount);
+    const frustumLength = Math.max(0.5, Math.min(spacing, 0.03 * this.extent, 0.25 * (meta.camera.max_view_distance_m || this.extent)));
     this.frustumLength = frustumLength;
     this.frusta = buildFrusta(meta, buffers, frustumLength);
     this.viewCentres = buildViewCentres(buffers);
@@ -800,8 +812,10 @@
   function start() {
     const status = document.getElementById('status');
     try {
+      const t0 = performance.now();
       const meta = readMeta();
       const buffers = readBuffers();
+      const t1 = performance.now();
       api.meta = meta;
       document.getElementById('subtitle').textContent = meta.output_dir + ' · ' + meta.views.count + ' views · ' +
         meta.flights.length + ' flights · ' + meta.samples.count + ' samples · reconplan ' + meta.reconplan_version;
@@ -814,6 +828,8 @@
       api.viewer = viewer;
       wire(viewer, meta);
       viewer.viewOblique();
+      // report.html#map opens on the map (links and screenshots of georeferenced plans).
+      if (window.location.hash === '#map' && meta.map) document.getElementById('mode-map').click();
       viewer.render();
       api.viewScreenPosition = function (v) {
         const p = buffers.view_poses;
@@ -823,8 +839,12 @@
         return { x: rect.left + s.x, y: rect.top + s.y };
       };
       api.canvasRect = function () { const r = viewer.canvas.getBoundingClientRect(); return { x: r.left, y: r.top, width: r.width, height: r.height }; };
+      const t2 = performance.now();
+      api.timingsMs = { data: t1 - t0, scene: t2 - t1 };
+      requestAnimationFrame(function () { api.timingsMs.first_frame = performance.now() - t2; });
       api.loadMs = performance.now() - startMs;
       api.readyAtMs = performance.now();  // since navigation start
+      api.readyEpochMs = Date.now();
       status.textContent = meta.samples.display_count + ' of ' + meta.samples.count + ' samples shown · ready in ' + (api.loadMs / 1000).toFixed(2) + ' s';
       api.ready = true;
       document.body.dataset.ready = '1';
