@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 dependencies, builds reconplan and plans the built-in default scene
-# (configs/default.yaml). The plan's outputs are printed at the end.
+# (configs/default.yaml). The plan's outputs are printed at the end, last the path of its
+# report.html (open it in a browser).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -724,7 +724,7 @@
       ['yaw (° from north)', fmt(poses[5 * v + 3], 2), 'view-yaw'],
       ['pitch (°, −90 nadir)', fmt(poses[5 * v + 4], 2), 'view-pitch'],
       ['samples seen (shown)', String(seen.length), 'view-samples'],
-      ['their mean h (' + (this.hSet || '') + ')', meanH === null ? '–' : fmt(Math.min(meanH, meta.colormap.h_clamp), 2), 'view-mean-h'],
+      ['their mean h (' + (this.hSet || '') + ', clamped to ' + meta.colormap.h_clamp + ')', meanH === null ? '–' : fmt(Math.min(meanH, meta.colormap.h_clamp), 2), 'view-mean-h'],
     ];
     panel.appendChild(el('h2', { text: 'Selected view' }));
     panel.appendChild(el('table', { id: 'view-table' }, [el('tbody', {}, rows.map(function (r) {
