@@ -47,7 +47,9 @@ PlanOutputs read_plan_outputs(const std::filesystem::path& dir) {
     o.config_yaml = read_text(dir / "config.yaml");
     o.camera = camera_of(parse_yaml_file(dir / "config.yaml"));
   }
-  const nlohmann::json engine = o.summary.value("/results/engine"_json_pointer, nlohmann::json::object());
+  // `reconplan plan` records the engine under results, `reconplan evaluate` at the top level.
+  const nlohmann::json engine = o.summary.value(
+      "/results/engine"_json_pointer, o.summary.value("/engine"_json_pointer, nlohmann::json::object()));
   o.max_view_distance_m = engine.value("max_distance_m", 0.0);
   const nlohmann::json engine_config = o.summary.value("/config/engine"_json_pointer, nlohmann::json::object());
   if (engine_config.contains("max_observation_angle_deg") && engine_config["max_observation_angle_deg"].is_number()) {
@@ -55,6 +57,7 @@ PlanOutputs read_plan_outputs(const std::filesystem::path& dir) {
   }
 
   if (std::filesystem::is_regular_file(dir / "views.json")) o.views = read_views(dir / "views.json");
+  else if (std::filesystem::is_regular_file(dir / "views.csv")) o.views = read_views(dir / "views.csv");  // evaluate
   if (std::filesystem::is_regular_file(dir / "trajectory.json")) {
     o.trajectory = trajectory_from_json(read_json(dir / "trajectory.json"));
   }

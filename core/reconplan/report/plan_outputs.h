@@ -2,7 +2,8 @@
 // What a plan wrote into its output directory (core/reconplan/pipeline/plan_pipeline.h), read
 // back for the report: summary.json, config.yaml, views.json, trajectory.json, the samples before
 // and after optimization, the scene or proxy mesh and the SVG plots. Everything but summary.json
-// is optional (a plan without optimizer or tour writes less); unreadable files are InputErrors.
+// is optional (a plan without optimizer or tour writes less; `reconplan evaluate` writes only
+// summary.json, views.csv, samples.ply and the histogram); unreadable files are InputErrors.
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -100,13 +100,13 @@
       ['h ≥ 1', 'fraction_h_ge_1', pct],
       ['objective O', 'objective', function (v) { return Number(v).toPrecision(6); }],
     ];
-    const stagesWithFigures = ['initial_views', 'optimize'].filter(function (s) { return pointer(summary, '/results/' + s + '/figures'); });
-    const head = el('tr', {}, [el('th', { text: 'figure' })].concat(stagesWithFigures.map(function (s) {
-      return el('th', { text: s === 'initial_views' ? 'initial' : 'optimized' });
-    })));
+    // Columns: a plan's initial and optimized figures, or the one set of `reconplan evaluate`.
+    const columns = [['/results/initial_views/figures', 'initial'], ['/results/optimize/figures', 'optimized'], ['/figures', 'evaluated']]
+      .filter(function (c) { return pointer(summary, c[0]); });
+    const head = el('tr', {}, [el('th', { text: 'figure' })].concat(columns.map(function (c) { return el('th', { text: c[1] }); })));
     const body = rows.map(function (row) {
-      return el('tr', {}, [el('td', { text: row[0] })].concat(stagesWithFigures.map(function (s) {
-        return figureCell(summary, '/results/' + s + '/figures/' + row[1], row[2]);
+      return el('tr', {}, [el('td', { text: row[0] })].concat(columns.map(function (c) {
+        return figureCell(summary, c[0] + '/' + row[1], row[2]);
       })));
     });
     panel.appendChild(el('h2', { text: 'Figures (initial → optimized)' }));
