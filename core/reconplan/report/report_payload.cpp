@@ -106,7 +106,8 @@ void add_samples(const PlanOutputs& o, const ReportOptions& options, const Vec3d
     sets.push_back({{"name", name}, {"label", label}});
   };
   add_h(o.initial_samples, "initial", "initial network");
-  add_h(o.samples, "optimized", "optimized views");
+  // samples.ply without initial_samples.ply: the output of `reconplan evaluate`.
+  add_h(o.samples, "optimized", o.initial_samples ? "optimized views" : "evaluated views");
   p.meta["samples"] = {{"count", reference->positions.size()}, {"display_count", shown.size()},
                        {"normals", with_normals}, {"h_sets", std::move(sets)}};
 }

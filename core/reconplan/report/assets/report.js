@@ -109,7 +109,7 @@
         return figureCell(summary, c[0] + '/' + row[1], row[2]);
       })));
     });
-    panel.appendChild(el('h2', { text: 'Figures (initial → optimized)' }));
+    panel.appendChild(el('h2', { text: columns.length > 1 ? 'Figures (initial → optimized)' : 'Figures' }));
     panel.appendChild(el('table', { id: 'figures-table' }, [el('thead', {}, [head]), el('tbody', {}, body)]));
 
     const trajectory = pointer(summary, '/results/trajectory');
@@ -140,7 +140,7 @@
 
     panel.appendChild(el('h2', { text: 'Plan' }));
     const facts = [
-      ['reconplan', summary.version],
+      ['reconplan', summary.version || meta.reconplan_version],
       ['output directory', meta.output_dir],
       ['mesh shown', meta.mesh.file + ' (' + meta.mesh.display_triangles + ' of ' + meta.mesh.triangles + ' triangles)'],
       ['samples shown', meta.samples.display_count + ' of ' + meta.samples.count],
