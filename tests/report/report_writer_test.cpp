@@ -100,9 +100,11 @@ TEST(GeoFrame, RdNewOriginIsAmersfoort) {
   EXPECT_NEAR(compound->lon_lat(Vec3d::Zero()).x(), ll.x(), 1e-9);
 }
 
-TEST(GeoFrame, MissionOriginTakesPrecedenceAndNoneWithoutGeoreference) {
+TEST(GeoFrame, InputCrsWinsOverMissionOriginAndNoneWithoutEither) {
   nlohmann::json s = summary_with_crs(28992, 155000.0, 463000.0);
   s["config"]["mission"]["geodetic_origin"] = {{"lat", 47.3769}, {"lon", 8.5417}, {"h", 408.0}};
+  EXPECT_NEAR(geo_frame_of_summary(s)->lon_lat(Vec3d::Zero()).y(), 52.15517440, 3e-5);  // as the missions
+  s["results"]["proxy"]["georeference"]["known"] = false;
   const auto frame = geo_frame_of_summary(s);
   ASSERT_TRUE(frame);
   const Vec2d origin = frame->lon_lat(Vec3d::Zero());

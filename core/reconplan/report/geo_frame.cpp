@@ -96,6 +96,11 @@ std::unique_ptr<GeoFrame> crs_frame(const nlohmann::json& georeference) {
 }  // namespace
 
 std::unique_ptr<GeoFrame> geo_frame_of_summary(const nlohmann::json& summary) {
+  // The mission writers' order: a georeferenced input wins over mission.geodetic_origin.
+  const auto georeference_pointer = "/results/proxy/georeference"_json_pointer;
+  if (summary.contains(georeference_pointer) && summary[georeference_pointer].value("known", false)) {
+    if (auto frame = crs_frame(summary[georeference_pointer])) return frame;
+  }
   const auto origin_pointer = "/config/mission/geodetic_origin"_json_pointer;
   if (summary.contains(origin_pointer) && summary[origin_pointer].is_object()) {
     const nlohmann::json& o = summary[origin_pointer];
@@ -105,10 +110,6 @@ std::unique_ptr<GeoFrame> geo_frame_of_summary(const nlohmann::json& summary) {
     origin.height_m = o.value("h", 0.0);
     origin.check();
     return std::make_unique<GeodeticOriginFrame>(origin);
-  }
-  const auto georeference_pointer = "/results/proxy/georeference"_json_pointer;
-  if (summary.contains(georeference_pointer) && summary[georeference_pointer].value("known", false)) {
-    return crs_frame(summary[georeference_pointer]);
   }
   return nullptr;
 }

@@ -1,7 +1,7 @@
 #pragma once
-// Where the plan's local frame (metres, x east, y north) lies on Earth, for the report's map:
-// the mission's geodetic origin where the config sets one (what the mission files use), else the
-// proxy's reference system (a CityJSON model, DSM or cloud in a projected CRS), else none.
+// Where the plan's local frame (metres, x east, y north) lies on Earth, for the report's map, in
+// the order the mission writers use: the proxy's reference system (a CityJSON model, DSM or cloud
+// in a projected CRS), else the config's mission.geodetic_origin (a tangent plane), else none.
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,7 +23,7 @@ class GeoFrame {
   virtual std::string description() const = 0;
 };
 
-/// From summary.json: config.mission.geodetic_origin, else results.proxy.georeference; nullptr if
+/// From summary.json: results.proxy.georeference, else config.mission.geodetic_origin; nullptr if
 /// the plan is not georeferenced. Throws InputError if the CRS is known but cannot be used.
 std::unique_ptr<GeoFrame> geo_frame_of_summary(const nlohmann::json& summary);
 
