@@ -98,6 +98,12 @@ TEST(GeoFrame, RdNewOriginIsAmersfoort) {
   const auto compound = geo_frame_of_summary(summary_with_crs(7415, 155000.0, 463000.0));
   ASSERT_TRUE(compound);
   EXPECT_NEAR(compound->lon_lat(Vec3d::Zero()).x(), ll.x(), 1e-9);
+  // A CRS given only by name (proxy.crs) is understood too.
+  nlohmann::json by_name = summary_with_crs(0, 155000.0, 463000.0);
+  by_name["results"]["proxy"]["georeference"]["crs_name"] = "EPSG:28992";
+  const auto named = geo_frame_of_summary(by_name);
+  ASSERT_TRUE(named);
+  EXPECT_NEAR(named->lon_lat(Vec3d::Zero()).y(), ll.y(), 1e-9);
 }
 
 TEST(GeoFrame, InputCrsWinsOverMissionOriginAndNoneWithoutEither) {

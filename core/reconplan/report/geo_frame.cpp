@@ -79,6 +79,9 @@ std::unique_ptr<GeoFrame> crs_frame(const nlohmann::json& georeference) {
     name = crs.GetName() ? crs.GetName() : "(WKT)";
   } else if (epsg != 0 && crs.importFromEPSG(epsg) == OGRERR_NONE) {
     name = "EPSG:" + std::to_string(epsg);
+  } else if (const std::string given = georeference.value("crs_name", std::string());
+             !given.empty() && crs.SetFromUserInput(given.c_str()) == OGRERR_NONE) {
+    name = given;  // e.g. proxy.crs: "EPSG:2056+5728", a PROJ string, a CRS URL
   } else {
     return nullptr;
   }
