@@ -277,6 +277,36 @@ def check_flight_heights(heights, trajectory):
             fail("max height above take-off: page %s m, trajectory.json %.3f m" % (text, expected))
 
 
+def samples_in_frustum(ply_path, view, hfov_deg, vfov_deg, max_distance, max_angle_deg):
+    """Samples of samples.ply in the view's frustum, within d_max and facing it (no occlusion test):
+    an upper bound of what the page may call seen, computed from the files alone."""
+    data = open(ply_path, "rb").read()
+    header_end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:header_end].decode()
+    if "property float nx" not in header or "property float reconstructability" not in header:
+        fail("samples.ply has an unexpected layout:\n" + header)
+    count = int(header.split("element vertex ")[1].split("\n")[0])
+    record = struct.Struct("<6f3Bf")
+    yaw, pitch = math.radians(view["yaw_deg"]), math.radians(view["pitch_deg"])
+    f = (math.cos(pitch) * math.sin(yaw), math.cos(pitch) * math.cos(yaw), math.sin(pitch))
+    r = (math.cos(yaw), -math.sin(yaw), 0.0)
+    d = (f[1] * r[2] - f[2] * r[1], f[2] * r[0] - f[0] * r[2], f[0] * r[1] - f[1] * r[0])
+    tx, ty = math.tan(math.radians(hfov_deg / 2)), math.tan(math.radians(vfov_deg / 2))
+    cos_max = math.cos(math.radians(max_angle_deg))
+    inside = 0
+    for x, y, z, nx, ny, nz, _, _, _, _ in record.iter_unpack(data[header_end:header_end + count * record.size]):
+        q = (x - view["x"], y - view["y"], z - view["z"])
+        distance = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2])
+        depth = q[0] * f[0] + q[1] * f[1] + q[2] * f[2]
+        if distance > max_distance or depth <= 0:
+            continue
+        if abs((q[0] * r[0] + q[1] * r[1]) / depth) > tx or abs((q[0] * d[0] + q[1] * d[1] + q[2] * d[2]) / depth) > ty:
+            continue
+        if -(nx * q[0] + ny * q[1] + nz * q[2]) / distance >= cos_max:
+            inside += 1
+    return inside
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--reconplan", required=True)
@@ -354,13 +384,21 @@ def main():
         for text, key, tolerance in zip(shown[1:6], ("x", "y", "z", "yaw_deg", "pitch_deg"), (2e-3, 2e-3, 2e-3, 0.011, 0.011)):
             if abs(float(text) - expected[key]) > tolerance:
                 fail("view %d: the page shows %s = %s, views.json has %r" % (picked, key, text, expected[key]))
-        if int(shown[6]) <= 0:
-            fail("view %d: the page shows no samples seen by it" % picked)
+        # Its samples: some, and (every sample is shown in the default plan) no more than lie in its
+        # frustum by this test's own count (2 % slack for the depth map's pixel edges).
+        seen = int(shown[6])
+        camera = page.evaluate("reconplanReport.meta.camera")
+        if page.evaluate("reconplanReport.meta.samples.display_count") != summary["results"]["optimize"]["figures"]["num_samples"]:
+            fail("the default plan's samples should all be shown")
+        bound = samples_in_frustum(os.path.join(out, "samples.ply"), expected, camera["horizontal_fov_deg"], camera["vertical_fov_deg"],
+                                   summary["results"]["engine"]["max_distance_m"], camera["max_observation_angle_deg"])
+        if not 0 < seen <= 1.02 * bound + 10:
+            fail("view %d: the page shows %d samples seen, %d lie in its frustum facing it" % (picked, seen, bound))
         errors = page.collect_errors()
         if errors:
             fail("errors after clicking a view:\n  " + "\n  ".join(errors))
-        print("PASS: %d figures equal summary.json; canvas %.0f %% drawn, %d colours; view %d's pose shown (%s samples)"
-              % (figures, 100 * differing, colours, picked, shown[6]))
+        print("PASS: %d figures equal summary.json; canvas %.0f %% drawn, %d colours; view %d's pose shown "
+              "(%d samples seen, %d in its frustum)" % (figures, 100 * differing, colours, picked, seen, bound))
         return 0
     finally:
         browser.close()
