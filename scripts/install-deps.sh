@@ -25,6 +25,8 @@ packages=(
   libproj-dev proj-data            # PROJ and its grids (EGM96 geoid): georeferenced missions
   proj-bin gdal-bin python3-pyproj python3-gdal  # the independent georeference checks of tests/mission
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
+  libjs-three                      # three.js, compiled into report.html (the plan report's 3D view)
+  chromium python3                 # the report's browser test (tests/report) drives headless chromium
 )
 
 is_installed() {
