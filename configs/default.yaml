@@ -16,6 +16,9 @@ proxy:                        # what the planner plans on (§4.1)
 
 camera:
   preset: sony-nex7           # sony-nex7 (the paper's), dji-phantom4pro; fields below override
+  # min_gimbal_pitch_deg: -90 # the preset's gimbal range (-90..+30) and rate (60 deg/s); mission
+  # max_gimbal_pitch_deg: 30  # pitches are clamped to the range
+  # gimbal_rate_deg_s: 60
 
 sampling:
   density_per_m2: 25          # surface samples per m² of proxy (§4.3)
@@ -63,7 +66,14 @@ trajectory:
 flights:
   max_flight_time_s: 480      # battery (8 minutes, §6.3)
   image_interval_s: 2
-  max_speed_mps: 5
+  vehicle: generic            # generic, px4, ardupilot-copter: the speeds below default to its
+  max_speed_mps: 5            # horizontal
+  climb_speed_mps: 3
+  descent_speed_mps: 2
+  yaw_rate_deg_s: 60
+  time_model: vehicle         # vehicle (speeds, climbs, turns, holds) or t1 (the paper's)
+  waypoint_hold_s: 1          # settle: hover still at each view before the photo
+  acceptance_radius_m: 0.5    # written on every mission waypoint
   home: auto                  # or [x, y, z] in ENU metres
 
 mission:

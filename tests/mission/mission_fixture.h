@@ -44,15 +44,24 @@ struct MissionFixture {
   GeodeticOrigin origin{47.3769, 8.5417, 408.0};
   EnuConverter converter{origin};
 
+  FlightOptions flight_options;
+
   explicit MissionFixture(double max_flight_time_s = 480.0) {
-    FlightOptions flights;
-    flights.max_flight_time_s = max_flight_time_s;
-    flights.waypoint_hold_s = 1.5;
-    trajectory = plan_trajectory(views, fixture_tour(views, home, &airspace), &airspace, home, {}, flights);
+    flight_options.max_flight_time_s = max_flight_time_s;
+    flight_options.waypoint_hold_s = 1.5;
+    trajectory = plan_trajectory(views, fixture_tour(views, home, &airspace), &airspace, home, {}, flight_options);
   }
   MissionContext context(bool geodetic = true) const {
-    return MissionContext{views, trajectory, camera_preset("sony-nex7"), geodetic ? &converter : nullptr,
-                          airspace.bounds(), 5.0, 1.5};
+    return MissionContext{views,
+                          trajectory,
+                          camera_preset("sony-nex7"),
+                          geodetic ? &converter : nullptr,
+                          airspace.bounds(),
+                          flight_options.vehicle.horizontal_speed_mps,
+                          flight_options.waypoint_hold_s,
+                          flight_options.acceptance_radius_m,
+                          flight_options.vehicle.yaw_rate_deg_s,
+                          flight_options.gimbal};
   }
 };
 

@@ -45,30 +45,40 @@ TEST(Geodetic, EnuRoundTripAndOrigin) {
   EXPECT_THROW(EnuConverter(GeodeticOrigin{95.0, 0.0, 0.0}), ConfigError);
 }
 
+// The items around the NAV_WAYPOINT of a view at index i (the order of mission_formats.h).
 void check_view_items(const nlohmann::json& items, std::size_t i, const ViewPose& view, bool px4, double hold) {
   const auto& wp = items.at(i);
   EXPECT_EQ(wp.at("command"), mav::kCmdNavWaypoint);
   EXPECT_EQ(wp.at("frame"), mav::kFrameGlobalRelativeAlt);
-  EXPECT_DOUBLE_EQ(wp.at("params")[0].get<double>(), hold);
+  EXPECT_DOUBLE_EQ(wp.at("params")[1].get<double>(), 0.5);  // acceptance radius
   EXPECT_NEAR(wp.at("params")[6].get<double>(), view.position.z(), 1e-6);  // home ground at z = 0
   if (px4) {
+    EXPECT_DOUBLE_EQ(wp.at("params")[0].get<double>(), hold);
     EXPECT_NEAR(wp.at("params")[3].get<double>(), wrap_yaw_deg(view.yaw_deg), 1e-9);
-    const auto& gimbal = items.at(i + 1);
+    const auto& gimbal = items.at(i - 1);  // tilts on the way
     EXPECT_EQ(gimbal.at("command"), mav::kCmdDoGimbalManagerPitchYaw);
     EXPECT_EQ(gimbal.at("frame"), mav::kFrameMission);
     EXPECT_DOUBLE_EQ(gimbal.at("params")[0].get<double>(), view.pitch_deg);
-    EXPECT_EQ(items.at(i + 2).at("command"), mav::kCmdImageStartCapture);
+    EXPECT_EQ(items.at(i + 1).at("command"), mav::kCmdImageStartCapture);
   } else {
+    EXPECT_DOUBLE_EQ(wp.at("params")[0].get<double>(), 0.0);  // the approach
     EXPECT_TRUE(wp.at("params")[3].is_null());
-    const auto& yaw = items.at(i + 1);
-    EXPECT_EQ(yaw.at("command"), mav::kCmdConditionYaw);
-    EXPECT_NEAR(yaw.at("params")[0].get<double>(), wrap_yaw_deg(view.yaw_deg), 1e-9);
-    EXPECT_EQ(yaw.at("params")[3].get<double>(), 0.0);  // absolute
-    const auto& mount = items.at(i + 2);
+    EXPECT_EQ(items.at(i - 1).at("command"), mav::kCmdConditionYaw);
+    const auto& mount = items.at(i + 1);
     EXPECT_EQ(mount.at("command"), mav::kCmdDoMountControl);
     EXPECT_DOUBLE_EQ(mount.at("params")[0].get<double>(), view.pitch_deg);
     EXPECT_EQ(mount.at("params")[6].get<int>(), mav::kMountModeMavlinkTargeting);
-    EXPECT_EQ(items.at(i + 3).at("command"), mav::kCmdImageStartCapture);
+    const auto& yaw = items.at(i + 2);
+    EXPECT_EQ(yaw.at("command"), mav::kCmdConditionYaw);
+    EXPECT_NEAR(yaw.at("params")[0].get<double>(), wrap_yaw_deg(view.yaw_deg), 1e-9);
+    EXPECT_DOUBLE_EQ(yaw.at("params")[1].get<double>(), 60.0);  // the vehicle's yaw rate
+    EXPECT_EQ(yaw.at("params")[3].get<double>(), 0.0);          // absolute
+    EXPECT_EQ(items.at(i + 3).at("command"), mav::kCmdConditionDelay);
+    EXPECT_EQ(items.at(i + 4).at("command"), mav::kCmdImageStartCapture);
+    const auto& stay = items.at(i + 5);  // the hold at the same place
+    EXPECT_EQ(stay.at("command"), mav::kCmdNavWaypoint);
+    EXPECT_DOUBLE_EQ(stay.at("params")[0].get<double>(), hold);
+    for (int k : {4, 5, 6}) EXPECT_DOUBLE_EQ(stay.at("params")[k].get<double>(), wp.at("params")[k].get<double>());
   }
 }
 
@@ -95,7 +105,14 @@ void check_qgc_plan(const MissionFixture& fx, QgcFlavour flavour) {
 
     const auto& items = mission.at("items");
     ASSERT_GE(items.size(), 3u);
-    EXPECT_EQ(items.front().at("command"), mav::kCmdNavTakeoff);
+    // The take-off is the first NAV command (ArduPilot's setup items come before it).
+    for (const auto& it : items) {
+      const int c = it.at("command");
+      if (c == mav::kCmdNavWaypoint || c == mav::kCmdNavTakeoff) {
+        EXPECT_EQ(c, mav::kCmdNavTakeoff);
+        break;
+      }
+    }
     EXPECT_EQ(items.back().at("command"), mav::kCmdNavLand);
     const Flight& flight = fx.trajectory.flights[f];
     std::size_t photos = 0, next_view = 0;
@@ -108,7 +125,9 @@ void check_qgc_plan(const MissionFixture& fx, QgcFlavour flavour) {
         ++photos;
         EXPECT_EQ(items[i].at("params")[2].get<double>(), 1.0);  // one image
       }
-      if (command == mav::kCmdNavWaypoint) {
+      // ArduPilot's second waypoint at a view (after its capture) is checked with the view.
+      const bool hold_item = !px4 && i > 0 && items[i - 1].at("command") == mav::kCmdImageStartCapture;
+      if (command == mav::kCmdNavWaypoint && !hold_item) {
         // Positions round-trip to the waypoint positions of the flight (the height used here is
         // approximate, which moves the ENU position by well under a millimetre over 100 m).
         const auto& p = items[i].at("params");
@@ -121,7 +140,8 @@ void check_qgc_plan(const MissionFixture& fx, QgcFlavour flavour) {
             if (w.kind == WaypointKind::View) {
               ASSERT_LT(next_view, flight.views.size());
               EXPECT_EQ(static_cast<std::uint32_t>(w.view), flight.views[next_view++]);
-              check_view_items(items, i, fx.views.at(static_cast<std::size_t>(w.view)), px4, 1.5);
+              EXPECT_GE(w.hold_s, 3.0);  // settle 1.5 + margin 1, in whole seconds
+              check_view_items(items, i, fx.views.at(static_cast<std::size_t>(w.view)), px4, w.hold_s);
             }
           }
         }
@@ -136,7 +156,7 @@ void check_qgc_plan(const MissionFixture& fx, QgcFlavour flavour) {
 TEST(QgcPlan, Px4FlavourFieldByField) { check_qgc_plan(MissionFixture(), QgcFlavour::Px4); }
 TEST(QgcPlan, ArduPilotFlavourFieldByField) { check_qgc_plan(MissionFixture(), QgcFlavour::ArduPilot); }
 TEST(QgcPlan, OnePlanPerFlight) {
-  const MissionFixture fx(90.0);
+  const MissionFixture fx(150.0);
   ASSERT_GT(fx.trajectory.flights.size(), 1u);
   check_qgc_plan(fx, QgcFlavour::Px4);
   EXPECT_THROW(qgc_plan(fx.context(false), 0, QgcFlavour::Px4), Error);
@@ -220,7 +240,7 @@ TEST(Litchi, ColumnLayoutAndValues) {
     EXPECT_EQ(cells[38], "0");  // altitude relative to take-off
     if (w.kind == WaypointKind::View) {
       EXPECT_EQ(cells[8], "0");  // stay for the hold ...
-      EXPECT_EQ(cells[9], "1500");
+      EXPECT_EQ(cells[9], std::to_string(static_cast<int>(w.hold_s * 1000)));
       EXPECT_EQ(cells[10], "1");  // ... then one photo
       ++photos;
     } else {

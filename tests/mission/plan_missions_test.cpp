@@ -22,9 +22,9 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 TEST(PlanMissions, WritesEveryFormatWithAGeodeticOrigin) {
-  const MissionFixture fx(90.0);
+  const MissionFixture fx(150.0);
   PlanMissionOptions options;
-  options.flights.max_flight_time_s = 80.0;
+  options.flights.max_flight_time_s = 140.0;
   options.mission.geodetic_origin = fx.origin;
   options.mission.flavours = {"px4", "ardupilot"};
   const fs::path dir = fresh_dir("all");

@@ -1,4 +1,7 @@
 // The trajectory stage on a scene with a wall between the views (tests/tour/wall_airspace.h).
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "reconplan/tour/tour_legs.h"
@@ -125,38 +128,143 @@ TEST(Trajectory, YawIsInterpolatedTheShortWayRound) {
   }
 }
 
+// The flight time recomputed here from the samples and holds, by the model's rules (flights.h)
+// written out again: each straight piece at the slowest of horizontal, vertical, yaw and gimbal
+// speed; the views' holds on top.
+double recomputed_duration_s(const Flight& f, const FlightOptions& o) {
+  double t = 0.0;
+  for (std::size_t i = 1; i < f.samples.size(); ++i) {
+    const Vec3d d = f.samples[i].position - f.samples[i - 1].position;
+    const double turn = std::abs(std::remainder(f.samples[i].yaw_deg - f.samples[i - 1].yaw_deg, 360.0));
+    const double tilt = std::abs(f.samples[i].pitch_deg - f.samples[i - 1].pitch_deg);
+    t += std::max({d.head<2>().norm() / o.vehicle.horizontal_speed_mps,
+                   d.z() > 0 ? d.z() / o.vehicle.climb_speed_mps : -d.z() / o.vehicle.descent_speed_mps,
+                   turn / o.vehicle.yaw_rate_deg_s, tilt / o.gimbal.rate_deg_s});
+  }
+  for (const Waypoint& w : f.waypoints) t += w.kind == WaypointKind::View ? w.hold_s : 0.0;
+  // From the ground up to home and back down (the wall fixture's ground is z = 0).
+  const double gap = f.samples.front().position.z();
+  return t + gap / o.vehicle.climb_speed_mps + gap / o.vehicle.descent_speed_mps;
+}
+
 TEST(Trajectory, FlightSplitRespectsEveryLimit) {
   const auto airspace = WallAirspace::standard();
   const auto views = views_around_wall();
   const Vec3d home(3, 3, 1);
   const TourResult tour = straight_tour(views, home, &airspace);
   FlightOptions options;
-  options.max_flight_time_s = 90.0;
+  options.max_flight_time_s = 200.0;
   options.image_interval_s = 3.0;
-  options.max_speed_mps = 4.0;
+  options.vehicle.horizontal_speed_mps = 4.0;
+  options.vehicle.climb_speed_mps = 3.0;
+  options.vehicle.descent_speed_mps = 1.5;  // slow descents: over the wall and back cost a lot
   options.waypoint_hold_s = 1.0;
   const Trajectory t = plan_trajectory(views, tour, &airspace, home, {}, options);
-  ASSERT_GT(t.flights.size(), 2u);
-  const FlightTimeModel model = FlightTimeModel::from(options);
+  ASSERT_GE(t.flights.size(), 2u);
   double total = 0.0;
   for (const Flight& f : t.flights) {
     EXPECT_LE(f.duration_s, options.max_flight_time_s);
-    // Recompute the estimate from the samples: transit legs at max speed, photo legs by t1.
-    std::vector<double> at_view;
-    for (const PathSample& s : f.samples) {
-      if (s.view >= 0) at_view.push_back(s.distance_m);
+    EXPECT_NEAR(f.duration_s, recomputed_duration_s(f, options), 1e-6);
+    // Each hold covers the settle time, the turn and tilt from the previous view (a half turn and
+    // the full tilt for the first), the command margin and the image interval, in whole seconds.
+    const ViewPose* previous = nullptr;
+    for (const Waypoint& w : f.waypoints) {
+      if (w.kind != WaypointKind::View) continue;
+      const ViewPose& view = views.at(static_cast<std::size_t>(w.view));
+      const double turn = previous ? std::abs(std::remainder(view.yaw_deg - previous->yaw_deg, 360.0)) : 180.0;
+      const double tilt = previous ? std::abs(view.pitch_deg - previous->pitch_deg) : 120.0;
+      EXPECT_GE(w.hold_s, options.waypoint_hold_s + turn / 60.0 + tilt / 60.0 + 1.0 - 1e-9);
+      EXPECT_GE(w.hold_s, options.image_interval_s);
+      EXPECT_EQ(w.hold_s, std::round(w.hold_s));
+      EXPECT_NEAR(w.turn_s, turn / 60.0, 1e-9);
+      previous = &view;
     }
-    ASSERT_EQ(at_view.size(), f.views.size());
-    std::vector<double> legs;
-    for (std::size_t i = 1; i < at_view.size(); ++i) legs.push_back(at_view[i] - at_view[i - 1]);
-    const double expected = model.flight_s(at_view.front(), legs, f.distance_m - at_view.back());
-    EXPECT_NEAR(f.duration_s, expected, 1e-6);
-    for (double leg : legs) EXPECT_GE(model.photo_leg_s(leg), options.image_interval_s + options.waypoint_hold_s);
     EXPECT_NEAR(f.distance_m, f.samples.back().distance_m, 1e-9);
     total += f.duration_s;
     expect_flight_safe(f, airspace);
   }
   EXPECT_NEAR(t.duration_s, total, 1e-6);
+
+  // The paper's t1 stays selectable: transit legs at max speed, photo legs by t1.
+  options.time_model = TimeModel::T1;
+  const Trajectory t1 = plan_trajectory(views, tour, &airspace, home, {}, options);
+  const FlightTimeModel model = FlightTimeModel::from(options);
+  for (const Flight& f : t1.flights) {
+    std::vector<double> at_view;
+    for (const PathSample& s : f.samples) {
+      if (s.view >= 0) at_view.push_back(s.distance_m);
+    }
+    std::vector<double> legs;
+    for (std::size_t i = 1; i < at_view.size(); ++i) legs.push_back(at_view[i] - at_view[i - 1]);
+    double expected = at_view.front() / 4.0 + 1.0 + (f.distance_m - at_view.back()) / 4.0;
+    for (double leg : legs) expected += std::max(3.0, leg / 4.0) + 1.0;
+    EXPECT_NEAR(f.duration_s, expected, 1e-6);
+    EXPECT_NEAR(f.duration_s, model.t1_flight_s(at_view.front(), legs, f.distance_m - at_view.back()), 1e-6);
+    EXPECT_LE(f.duration_s, options.max_flight_time_s);
+  }
+}
+
+// Along a transit the height only rises and then falls (climb, cruise, descend): no dive.
+void expect_no_dive(const std::vector<PathSample>& samples, std::size_t first, std::size_t last, const char* what) {
+  bool descending = false;
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    const double dz = samples[i].position.z() - samples[i - 1].position.z();
+    if (dz < -1e-9) descending = true;
+    if (descending) ASSERT_LE(dz, 1e-9) << what << ": climbs again at sample " << i << " after descending";
+  }
+}
+
+TEST(Trajectory, TransitsClimbCruiseAndDescendWithoutDiving) {
+  // Views behind the wall, below its top: the level line at their height from above home is
+  // blocked, so the transit climbs over the wall (the router would go around and the spline dip).
+  const auto airspace = WallAirspace::standard();
+  std::vector<ViewPose> views;
+  for (double y : {20.0, 50.0, 80.0}) {
+    ViewPose v;
+    v.position = Vec3d(80, y, 20.0 + 0.1 * y);
+    v.yaw_deg = 270;
+    v.pitch_deg = -20;
+    views.push_back(v);
+  }
+  const Vec3d home(3, 3, 1);
+  FlightOptions options;
+  options.max_flight_time_s = 115.0;  // one or two views per flight: several transits
+  const Trajectory t = plan_trajectory(views, straight_tour(views, home, &airspace), &airspace, home, {}, options);
+  ASSERT_GE(t.flights.size(), 2u);
+  for (const Flight& f : t.flights) {
+    expect_flight_safe(f, airspace);
+    std::size_t first_view = f.samples.size(), last_view = 0;
+    for (std::size_t i = 0; i < f.samples.size(); ++i) {
+      if (f.samples[i].view < 0) continue;
+      first_view = std::min(first_view, i);
+      last_view = i;
+    }
+    ASSERT_LT(first_view, f.samples.size());
+    expect_no_dive(f.samples, 0, first_view, "the way out");
+    expect_no_dive(f.samples, last_view, f.samples.size() - 1, "the way back");
+    // Straight up from home, over the wall (top at 45 m), straight down to the view.
+    double highest = 0.0;
+    for (std::size_t i = 0; i <= first_view; ++i) highest = std::max(highest, f.samples[i].position.z());
+    EXPECT_GT(highest, 45.0);
+    EXPECT_LT(highest, 45.0 + 2.0 + 1e-9) << "the lowest transit height that clears the wall";
+    EXPECT_NEAR(f.samples[1].position.head<2>().x(), home.x(), 1e-9);
+    EXPECT_NEAR(f.samples[1].position.head<2>().y(), home.y(), 1e-9);
+  }
+  // In the open the transits fly level at the view's height (no needless climb).
+  const Trajectory open = plan_trajectory(views, straight_tour(views, home, nullptr), nullptr, home, {}, options);
+  for (const Flight& f : open.flights) {
+    const PathSample* view = nullptr;
+    for (const PathSample& s : f.samples) {
+      if (s.view >= 0) {
+        view = &s;
+        break;
+      }
+      if (view == nullptr) EXPECT_LE(s.position.z(), views[f.views.front()].position.z() + 1e-9);
+    }
+    for (auto it = f.samples.rbegin(); it != f.samples.rend() && it->view < 0; ++it) {
+      EXPECT_LE(it->position.z(), views[f.views.back()].position.z() + 1e-9);
+    }
+  }
 }
 
 TEST(Trajectory, BadInputGetsAClearError) {

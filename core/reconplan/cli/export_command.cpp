@@ -78,8 +78,19 @@ int run_export(const ExportOptions& options) {
     mission.mission.geodetic_origin = GeodeticOrigin{o.at("lat").get<double>(), o.at("lon").get<double>(), o.value("h", 0.0)};
     spdlog::info("export: using the geodetic origin stored in {}", trajectory_path.string());
   }
-  mission.flights.max_speed_mps = trajectory_json.value("max_speed_mps", mission.flights.max_speed_mps);
-  mission.flights.waypoint_hold_s = trajectory_json.value("waypoint_hold_s", mission.flights.waypoint_hold_s);
+  FlightOptions& flights = mission.flights;
+  flights.vehicle.horizontal_speed_mps = trajectory_json.value("max_speed_mps", flights.vehicle.horizontal_speed_mps);
+  flights.waypoint_hold_s = trajectory_json.value("waypoint_hold_s", flights.waypoint_hold_s);
+  // The plan's gimbal and vehicle (trajectory.json details), so the missions match its timing.
+  const nlohmann::json details = trajectory_json.value("details", nlohmann::json::object());
+  if (details.contains("gimbal")) {
+    const auto& g = details["gimbal"];
+    flights.gimbal = Gimbal{g.value("min_pitch_deg", flights.gimbal.min_pitch_deg),
+                            g.value("max_pitch_deg", flights.gimbal.max_pitch_deg),
+                            g.value("rate_deg_s", flights.gimbal.rate_deg_s)};
+  }
+  if (details.contains("vehicle")) flights.vehicle.yaw_rate_deg_s = details["vehicle"].value("yaw_rate_deg_s", flights.vehicle.yaw_rate_deg_s);
+  flights.check();
   std::optional<Box3d> geofence;
   if (trajectory_json.contains("geofence_enu")) {
     const auto& g = trajectory_json["geofence_enu"];

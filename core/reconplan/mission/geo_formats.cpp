@@ -1,9 +1,11 @@
 // Geodetic outputs: QGroundControl plans (PX4, ArduPilot), KML, GeoJSON, Litchi CSV.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "reconplan/mission/mission_formats.h"
+#include "reconplan/trajectory/flights.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -56,33 +58,70 @@ nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight_index, Qgc
   const Geodetic home_geo = geo.to_geodetic(home);
   // Take off to the altitude of the first waypoint after home (the top of the vertical climb).
   const Vec3d first_air = flight.waypoints.size() > 1 ? flight.waypoints[1].position : home;
+  // The cruise speed for both autopilots (the plan's cruiseSpeed only feeds QGC's estimate) and the
+  // camera in photo mode before the first capture. PX4 runs them after the take-off; ArduPilot
+  // would drop them there (they would run during the first waypoint, which the take-off already
+  // reached), so it gets them first: they run during the take-off.
+  auto setup = [&] {
+    items.push_back(item(seq, mav::kCmdDoChangeSpeed, mav::kFrameMission,
+                         {mav::kSpeedTypeGround, ctx.max_speed_mps, -1, 0, 0, 0, 0}));
+    items.push_back(item(seq, mav::kCmdSetCameraMode, mav::kFrameMission,
+                         {0, mav::kCameraModeImage, kNull, kNull, kNull, kNull, kNull}));
+  };
+  if (!px4) setup();
   items.push_back(item(seq, mav::kCmdNavTakeoff, mav::kFrameGlobalRelativeAlt,
                        {0, 0, 0, kNull, home_geo.latitude_deg, home_geo.longitude_deg, relative_altitude(ctx, first_air)},
                        relative_altitude(ctx, first_air)));
+  if (px4) setup();
   for (std::size_t i = 1; i + 1 < flight.waypoints.size(); ++i) {
     const Waypoint& w = flight.waypoints[i];
     const Geodetic g = geo.to_geodetic(w.position);
     const double alt = relative_altitude(ctx, w.position);
     const bool view = w.kind == WaypointKind::View;
-    // PX4 turns the vehicle to param 4 at each waypoint; ArduPilot ignores it (CONDITION_YAW below).
-    const nlohmann::json yaw = px4 ? nlohmann::json(heading(w.yaw_deg)) : kNull;
-    items.push_back(item(seq, mav::kCmdNavWaypoint, mav::kFrameGlobalRelativeAlt,
-                         {view ? ctx.hold_s : 0.0, 0, 0, yaw, g.latitude_deg, g.longitude_deg, alt}, alt));
-    if (!view) continue;
-    if (px4) {
-      // Gimbal manager: pitch, yaw 0 relative to the vehicle (which faces the view's heading).
-      items.push_back(item(seq, mav::kCmdDoGimbalManagerPitchYaw, mav::kFrameMission,
-                           {w.pitch_deg, 0.0, kNull, kNull, 0, 0, 0}));
-    } else {
-      // Absolute heading, default rate, shortest direction, absolute angle.
+    const double pitch = ctx.gimbal.clamp_pitch(w.pitch_deg);
+    auto nav = [&](double hold_s) {
+      // PX4 turns the vehicle to param 4 on the way; ArduPilot ignores it (CONDITION_YAW instead).
+      const nlohmann::json yaw = px4 ? nlohmann::json(heading(w.yaw_deg)) : kNull;
+      items.push_back(item(seq, mav::kCmdNavWaypoint, mav::kFrameGlobalRelativeAlt,
+                           {hold_s, ctx.acceptance_radius_m, 0, yaw, g.latitude_deg, g.longitude_deg, alt}, alt));
+    };
+    // Absolute heading at the yaw rate, shortest direction.
+    auto condition_yaw = [&] {
       items.push_back(item(seq, mav::kCmdConditionYaw, mav::kFrameMission,
-                           {heading(w.yaw_deg), 0, 0, 0, 0, 0, 0}));
-      items.push_back(item(seq, mav::kCmdDoMountControl, mav::kFrameMission,
-                           {w.pitch_deg, 0.0, 0.0, 0, 0, 0, mav::kMountModeMavlinkTargeting}));
-    }
+                           {heading(w.yaw_deg), ctx.yaw_rate_deg_s, 0, 0, 0, 0, 0}));
+    };
     // One image: id 0 (all cameras), interval 0, total 1, sequence number = view index + 1.
-    items.push_back(item(seq, mav::kCmdImageStartCapture, mav::kFrameMission,
-                         {0, 0, 1, static_cast<double>(w.view + 1), kNull, kNull, kNull}));
+    auto capture = [&] {
+      items.push_back(item(seq, mav::kCmdImageStartCapture, mav::kFrameMission,
+                           {0, 0, 1, static_cast<double>(w.view + 1), kNull, kNull, kNull}));
+    };
+    if (px4) {
+      // PX4 runs items one after another: the gimbal tilts on the way to the view, the waypoint
+      // is done once reached (and its heading), after its hold; the capture follows at the view.
+      if (view) {
+        items.push_back(item(seq, mav::kCmdDoGimbalManagerPitchYaw, mav::kFrameMission,
+                             {pitch, 0.0, kNull, kNull, 0, 0, 0}));
+      }
+      nav(view ? w.hold_s : 0.0);
+      if (view) capture();
+      continue;
+    }
+    // ArduPilot (AP_Mission) starts the DO items after a NAV command together with the next NAV
+    // command and drops those not done when that one completes. A CONDITION_YAW before each
+    // waypoint turns the vehicle on the way there (WP_YAW_BEHAVIOR would face the travel direction).
+    // At a view the vehicle stops; the orientation items and the capture run during a second
+    // waypoint at the same place whose hold outlasts them: the gimbal starts, the heading is
+    // awaited, the delay covers the tilt and the settle time, then the photo.
+    condition_yaw();
+    nav(0.0);
+    if (!view) continue;
+    items.push_back(item(seq, mav::kCmdDoMountControl, mav::kFrameMission,
+                         {pitch, 0.0, 0.0, 0, 0, 0, mav::kMountModeMavlinkTargeting}));
+    condition_yaw();
+    items.push_back(item(seq, mav::kCmdConditionDelay, mav::kFrameMission,
+                         {std::max(0.0, w.hold_s - w.turn_s - kCommandMarginS), 0, 0, 0, 0, 0, 0}));
+    capture();
+    nav(w.hold_s);
   }
   items.push_back(item(seq, mav::kCmdNavLand, mav::kFrameGlobalRelativeAlt,
                        {0, 0, 0, kNull, home_geo.latitude_deg, home_geo.longitude_deg, 0.0}, 0.0));
@@ -178,6 +217,21 @@ nlohmann::json geojson_document(const MissionContext& ctx) {
   return {{"type", "FeatureCollection"}, {"features", std::move(features)}};
 }
 
+namespace {
+
+// Litchi flies from a waypoint to the next at the first one's speed, turning heading and gimbal
+// on the way: slow enough that neither turns faster than its rate.
+double litchi_speed(const MissionContext& ctx, const Waypoint& from, const Waypoint& to) {
+  const double length = (to.position - from.position).norm();
+  const double turn = std::abs(std::remainder(to.yaw_deg - from.yaw_deg, 360.0));
+  const double tilt = std::abs(ctx.gimbal.clamp_pitch(to.pitch_deg) - ctx.gimbal.clamp_pitch(from.pitch_deg));
+  const double time = std::max({length / ctx.max_speed_mps, turn / ctx.yaw_rate_deg_s, tilt / ctx.gimbal.rate_deg_s});
+  constexpr double kSlowest = 0.1;  // Litchi reads 0 as "the mission's speed"
+  return time > 0.0 ? std::clamp(length / time, kSlowest, ctx.max_speed_mps) : ctx.max_speed_mps;
+}
+
+}  // namespace
+
 const std::vector<std::string>& litchi_header() {
   static const std::vector<std::string> header = [] {
     std::vector<std::string> h{"latitude",     "longitude",   "altitude(m)", "heading(deg)",
@@ -207,16 +261,18 @@ std::vector<std::string> litchi_csv(const MissionContext& ctx, std::size_t fligh
     const Waypoint& w = flight.waypoints[i];
     const Geodetic g = geo.to_geodetic(w.position);
     // Actions: 0 = stay for (ms), 1 = take photo, -1 = none. Gimbal mode 2 interpolates the pitch.
+    // At a view the drone stops for the hold (heading and gimbal settle), then takes the photo.
     std::vector<std::pair<int, int>> actions;
     if (w.kind == WaypointKind::View) {
-      if (ctx.hold_s > 0) actions.emplace_back(0, static_cast<int>(std::lround(ctx.hold_s * 1000.0)));
+      if (w.hold_s > 0) actions.emplace_back(0, static_cast<int>(std::lround(w.hold_s * 1000.0)));
       actions.emplace_back(1, 0);
     }
     while (actions.size() < 15) actions.emplace_back(-1, 0);
     std::string row = fmt::format("{:.9f},{:.9f},{:.2f},{:.1f},0,0,2,{:.1f}", g.latitude_deg, g.longitude_deg,
-                                  relative_altitude(ctx, w.position), heading(w.yaw_deg), w.pitch_deg);
+                                  relative_altitude(ctx, w.position), heading(w.yaw_deg),
+                                  ctx.gimbal.clamp_pitch(w.pitch_deg));
     for (const auto& [type, param] : actions) row += fmt::format(",{},{}", type, param);
-    row += fmt::format(",0,{:.1f},0,0,0,0,-1,-1\n", ctx.max_speed_mps);
+    row += fmt::format(",0,{:.2f},0,0,0,0,-1,-1\n", litchi_speed(ctx, w, flight.waypoints[i + 1]));
     rows.push_back(std::move(row));
   }
   std::vector<std::string> parts;

@@ -26,7 +26,10 @@ struct MissionContext {
   const EnuConverter* geodetic = nullptr;  ///< null: ENU only
   std::optional<Box3d> geofence{};          ///< the airspace bounds (ENU), if known
   double max_speed_mps = 5.0;
-  double hold_s = 0.0;
+  double hold_s = 0.0;                      ///< flights.waypoint_hold_s (settle time), for the record
+  double acceptance_radius_m = 0.5;         ///< on every NAV_WAYPOINT
+  double yaw_rate_deg_s = 60.0;             ///< ArduPilot's CONDITION_YAW rate
+  Gimbal gimbal{};                          ///< pitches are written within its range
 };
 
 enum class QgcFlavour { Px4, ArduPilot };
@@ -36,10 +39,15 @@ namespace mav {
 inline constexpr int kCmdNavWaypoint = 16;
 inline constexpr int kCmdNavLand = 21;
 inline constexpr int kCmdNavTakeoff = 22;
+inline constexpr int kCmdConditionDelay = 112;
 inline constexpr int kCmdConditionYaw = 115;
+inline constexpr int kCmdDoChangeSpeed = 178;
 inline constexpr int kCmdDoMountControl = 205;
+inline constexpr int kCmdSetCameraMode = 530;
 inline constexpr int kCmdDoGimbalManagerPitchYaw = 1000;
 inline constexpr int kCmdImageStartCapture = 2000;
+inline constexpr int kSpeedTypeGround = 1;  ///< DO_CHANGE_SPEED param1
+inline constexpr int kCameraModeImage = 0;  ///< SET_CAMERA_MODE param2
 inline constexpr int kFrameMission = 2;
 inline constexpr int kFrameGlobalRelativeAlt = 3;
 inline constexpr int kAutopilotArduPilot = 3;
@@ -60,6 +68,12 @@ std::string colmap_images_txt(const MissionContext& ctx, std::string_view image_
 std::string colmap_points3d_txt();
 
 // Geodetic outputs: throw Error if ctx.geodetic is null (callers skip them instead).
+/// One flight as a QGroundControl plan. Item order (docs/conventions.md, "Mission command
+/// sequencing and timing"): TAKEOFF, DO_CHANGE_SPEED, SET_CAMERA_MODE (image), then per waypoint
+///   PX4:       [view: GIMBAL_MANAGER_PITCHYAW] NAV_WAYPOINT(hold, radius, yaw) [view: IMAGE_START_CAPTURE]
+///   ArduPilot: CONDITION_YAW NAV_WAYPOINT(radius) [view: MOUNT_CONTROL CONDITION_YAW CONDITION_DELAY
+///              IMAGE_START_CAPTURE NAV_WAYPOINT(same place, hold)]
+/// and LAND: the photo runs while the vehicle holds still at the view, heading and gimbal set.
 nlohmann::json qgc_plan(const MissionContext& ctx, std::size_t flight, QgcFlavour flavour);
 std::string kml_document(const MissionContext& ctx);
 nlohmann::json geojson_document(const MissionContext& ctx);

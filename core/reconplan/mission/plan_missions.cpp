@@ -75,8 +75,23 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
   summary.trajectory = trajectory;
   std::optional<EnuConverter> converter;
   if (mission.geodetic_origin) converter.emplace(*mission.geodetic_origin);
-  const MissionContext ctx{views, trajectory, camera, converter ? &*converter : nullptr, geofence,
-                           flights.max_speed_mps, flights.waypoint_hold_s};
+  // Every file gets what is flown: pitches within the camera's gimbal range, a hold at every view.
+  Trajectory flown = trajectory;
+  std::size_t clamped = conform_to_flight_options(flown, flights);
+  std::vector<ViewPose> flown_views = views;
+  for (ViewPose& v : flown_views) {
+    const double inside = flights.gimbal.clamp_pitch(v.pitch_deg);
+    clamped += inside != v.pitch_deg ? 1 : 0;
+    v.pitch_deg = inside;
+  }
+  if (clamped > 0) {
+    spdlog::warn("mission: {} pitches outside the gimbal's range [{}, {}] deg were clamped to it (camera "
+                 "min_gimbal_pitch_deg / max_gimbal_pitch_deg; engine.max_pitch_deg limits the planned views)",
+                 clamped, flights.gimbal.min_pitch_deg, flights.gimbal.max_pitch_deg);
+  }
+  const MissionContext ctx{flown_views, flown, camera, converter ? &*converter : nullptr, geofence,
+                           flights.vehicle.horizontal_speed_mps, flights.waypoint_hold_s, flights.acceptance_radius_m,
+                           flights.vehicle.yaw_rate_deg_s, flights.gimbal};
   FileWriter out(out_dir);
   for (const std::string& format : mission.formats) {
     if (MissionOptions::needs_geodetic(format) && !converter) {

@@ -13,7 +13,27 @@ ParameterSchema camera_schema() {
   s.real("focal_length_mm", 0.0).min(0.0).with_unit("mm").describe("focal length (0: preset)");
   s.integer("width_px", 0).min(0).with_unit("px").describe("image width (0: preset)");
   s.integer("height_px", 0).min(0).with_unit("px").describe("image height (0: preset)");
+  const Gimbal g;
+  s.real("min_gimbal_pitch_deg", g.min_pitch_deg).range(-90, 90).with_unit("deg")
+      .describe("lowest gimbal pitch (default: the preset's; -90 = nadir)");
+  s.real("max_gimbal_pitch_deg", g.max_pitch_deg).range(-90, 90).with_unit("deg")
+      .describe("highest gimbal pitch (default: the preset's); mission pitches are clamped to the range");
+  s.real("gimbal_rate_deg_s", g.rate_deg_s).range(1, 720).with_unit("deg/s")
+      .describe("gimbal tilt rate (default: the preset's)");
   return s;
+}
+
+Gimbal gimbal_from_parameters(const ParameterSet& params) {
+  Gimbal gimbal = gimbal_preset(params.get_string("preset"));
+  if (params.was_given("min_gimbal_pitch_deg")) gimbal.min_pitch_deg = params.get_real("min_gimbal_pitch_deg");
+  if (params.was_given("max_gimbal_pitch_deg")) gimbal.max_pitch_deg = params.get_real("max_gimbal_pitch_deg");
+  if (params.was_given("gimbal_rate_deg_s")) gimbal.rate_deg_s = params.get_real("gimbal_rate_deg_s");
+  try {
+    gimbal.check();
+  } catch (const Error& e) {
+    params.fail(params.was_given("min_gimbal_pitch_deg") ? "min_gimbal_pitch_deg" : "max_gimbal_pitch_deg", e.what());
+  }
+  return gimbal;
 }
 
 Camera camera_from_parameters(const ParameterSet& params) {

@@ -146,7 +146,8 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   });
 
   // --- engine: samples, heuristic, backend --------------------------------------------------------
-  const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
+  const ParameterSet camera_params = bind_parameters(camera_schema(), section(root, "camera"), "camera");
+  const Camera camera = camera_from_parameters(camera_params);
   std::unique_ptr<EngineSession> session;
   stages.run("engine", [&] {
     const SamplingOptions sampling =
@@ -234,7 +235,8 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     stages.skip("trajectory", "it needs a tour");
     stages.skip("missions", "they need a trajectory");
   } else {
-    const FlightOptions flight_options = FlightOptions::from_config(section(root, "flights"));
+    FlightOptions flight_options = FlightOptions::from_config(section(root, "flights"));
+    flight_options.gimbal = gimbal_from_parameters(camera_params);  // the camera's gimbal limits the flights
     const TrajectoryOptions trajectory_options = TrajectoryOptions::from_config(section(root, "trajectory"));
     const Vec3d home = resolve_home(flight_options, airspace.get());
     TourResult tour;

@@ -79,40 +79,38 @@ class LegProvider {
   }
 
   /// The safe polyline from home to the view at tour position i (reverse it for the way back).
+  /// With vertical_takeoff: straight up above home to the transit height, level to above the view,
+  /// straight down to it (climb_cruise_descend); the router only when no transit height works.
   const std::vector<Vec3d>& transit(std::size_t i) {
     auto it = transit_.find(i);
     if (it != transit_.end()) return it->second;
     const Vec3d& view = views_[tour_.order[i]].position;
-    std::vector<Vec3d> leg{home_};
-    Vec3d from = home_;
-    if (options_.vertical_takeoff && view.z() > home_.z() + kCoincident) {
-      const Vec3d above(home_.x(), home_.y(), view.z());
-      if (airspace_ == nullptr || airspace_->is_segment_safe(home_, above)) {
-        leg.push_back(above);
-        from = above;
-      }
+    std::optional<std::vector<Vec3d>> leg;
+    if (options_.vertical_takeoff) leg = climb_cruise_descend(view);
+    if (!leg) {
+      const std::vector<Vec3d> straight{home_, view};
+      leg = polyline_safe(airspace_, straight)
+                ? straight
+                : route(home_, view, fmt::format("the transit from home to view {}", tour_.order[i]));
     }
-    std::vector<Vec3d> rest{from, view};
-    if (!polyline_safe(airspace_, rest)) rest = route(from, view, fmt::format("the transit from home to view {}", tour_.order[i]));
-    leg.insert(leg.end(), rest.begin() + 1, rest.end());
-    if ((leg[leg.size() - 1] - leg[leg.size() - 2]).norm() < kCoincident) leg.erase(leg.end() - 2);
-    return transit_.emplace(i, std::move(leg)).first->second;
+    return transit_.emplace(i, std::move(*leg)).first->second;
   }
 
-  /// Length of transit(i) if it was computed, else of the straight climb-and-fly line (exact when
-  /// that is safe, a lower bound otherwise): the flight split probes every view as a possible
-  /// last one, and routing all of them would dominate the stage.
-  double transit_estimate(std::size_t i) const {
+  /// transit(i) when it needs no routing (it is then kept), else the climb-and-fly line at the
+  /// view's height (a lower bound): the flight split probes every view as a possible last one,
+  /// and routing all of them would dominate the stage.
+  std::vector<Vec3d> transit_estimate(std::size_t i) {
     auto it = transit_.find(i);
-    if (it != transit_.end()) return polyline_length(it->second);
+    if (it != transit_.end()) return it->second;
     const Vec3d& view = views_[tour_.order[i]].position;
-    if (options_.vertical_takeoff && view.z() > home_.z()) {
-      const Vec3d above(home_.x(), home_.y(), view.z());
-      return (above - home_).norm() + (view - above).norm();
+    if (options_.vertical_takeoff) {
+      if (auto leg = climb_cruise_descend(view)) return transit_.emplace(i, std::move(*leg)).first->second;
     }
-    return (view - home_).norm();
+    if (options_.vertical_takeoff && view.z() > home_.z() + kCoincident) {
+      return {home_, Vec3d(home_.x(), home_.y(), view.z()), view};
+    }
+    return {home_, view};
   }
-
   std::size_t routed() const { return routed_; }
 
  private:
@@ -128,6 +126,24 @@ class LegProvider {
     return *path;
   }
 
+  // Home → above home → above the view → the view, at the lowest transit height (from the higher of
+  // home and view, in steps of the route resolution up to the airspace's top) where every piece is
+  // safe. The height only rises and then falls: no dive on the way.
+  std::optional<std::vector<Vec3d>> climb_cruise_descend(const Vec3d& view) const {
+    const double lowest = std::max(home_.z(), view.z());
+    const double top = airspace_ != nullptr ? airspace_->bounds().max().z() : lowest;
+    for (double z = lowest; z <= top + 1e-9; z += options_.route_resolution_m) {
+      std::vector<Vec3d> leg{home_};
+      for (const Vec3d& p : {Vec3d(home_.x(), home_.y(), z), Vec3d(view.x(), view.y(), z), view}) {
+        if ((p - leg.back()).norm() >= kCoincident) leg.push_back(p);
+      }
+      if (leg.size() == 1) leg.push_back(view);
+      if (polyline_safe(airspace_, leg)) return leg;
+      if (airspace_ == nullptr) break;
+    }
+    return std::nullopt;
+  }
+
   const std::vector<ViewPose>& views_;
   const TourResult& tour_;
   const Airspace* airspace_;
@@ -141,10 +157,11 @@ class LegProvider {
 // A flight's path as legs between key nodes, interpolated and checked.
 class FlightBuilder {
  public:
-  FlightBuilder(std::vector<KeyNode> keys, std::vector<std::vector<Vec3d>> legs, const Airspace* airspace,
-                const TrajectoryOptions& options)
-      : keys_(std::move(keys)), legs_(std::move(legs)), airspace_(airspace), options_(options),
-        polyline_mode_(legs_.size(), false) {}
+  /// `fixed[l]`: leg l is flown along its polyline by design (the transits), never splined.
+  FlightBuilder(std::vector<KeyNode> keys, std::vector<std::vector<Vec3d>> legs, std::vector<bool> fixed,
+                const Airspace* airspace, const TrajectoryOptions& options, const Gimbal& gimbal)
+      : keys_(std::move(keys)), legs_(std::move(legs)), airspace_(airspace), options_(options), gimbal_(gimbal),
+        fixed_(std::move(fixed)), polyline_mode_(fixed_) {}
 
   void build() {
     std::vector<char> ever_rerouted(legs_.size(), 0);
@@ -175,7 +192,7 @@ class FlightBuilder {
       break;
     }
     for (char c : ever_rerouted) spline_rerouted_ += c;
-    for (bool b : polyline_mode_) polyline_legs_ += b ? 1 : 0;
+    for (std::size_t l = 0; l < legs_.size(); ++l) polyline_legs_ += polyline_mode_[l] && !fixed_[l] ? 1 : 0;
   }
 
   /// Samples of the whole flight with distances; throws if anything is unsafe (never expected).
@@ -202,7 +219,7 @@ class FlightBuilder {
       if (i > 0) distance += (all[i].position - all[i - 1].position).norm();
       all[i].distance_m = distance;
       all[i].yaw_deg = wrap_yaw_deg(all[i].yaw_deg);
-      all[i].pitch_deg = std::clamp(all[i].pitch_deg, -90.0, 90.0);
+      all[i].pitch_deg = gimbal_.clamp_pitch(all[i].pitch_deg);
     }
     return all;
   }
@@ -312,6 +329,17 @@ class FlightBuilder {
     // The key nodes exactly (the spline meets them up to rounding).
     out.front().position = a.position;
     out.back().position = b.position;
+    // Heading and pitch turn at a steady rate along the leg, from a's to b's (the spline's extra
+    // coordinates can overshoot, e.g. the pitch past the gimbal's stop).
+    double length = 0.0;
+    for (std::size_t i = 1; i < out.size(); ++i) length += (out[i].position - out[i - 1].position).norm();
+    double along = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (i > 0) along += (out[i].position - out[i - 1].position).norm();
+      const double t = length > 0.0 ? along / length : 1.0;
+      out[i].yaw_deg = (1 - t) * a.yaw_deg + t * b.yaw_deg;
+      out[i].pitch_deg = (1 - t) * a.pitch_deg + t * b.pitch_deg;
+    }
     out.front().view = a.view;
     out.back().view = b.view;
     return out;
@@ -340,6 +368,8 @@ class FlightBuilder {
   std::vector<std::vector<Vec3d>> legs_;
   const Airspace* airspace_;
   const TrajectoryOptions& options_;
+  Gimbal gimbal_;
+  std::vector<bool> fixed_;
   std::vector<bool> polyline_mode_;
   Eigen::MatrixXd data_;
   std::vector<std::size_t> key_data_;
@@ -371,6 +401,45 @@ void simplify(const std::vector<PathSample>& samples, std::size_t first, std::si
   simplify(samples, worst_index, last, tolerance, airspace, keep);
 }
 
+// The turn (deg) of the shortest heading change from yaw a to yaw b.
+double turn_deg(double a, double b) { return std::abs(std::remainder(b - a, 360.0)); }
+
+// The heading turn and gimbal tilt (deg) from one view's orientation to the next's; for the first
+// view of a flight (no previous) the heading and gimbal at take-off are not known: a half turn and
+// the full tilt.
+std::pair<double, double> orientation_change(const Gimbal& gimbal, const ViewPose* previous, const ViewPose& view) {
+  if (previous == nullptr) return {180.0, gimbal.max_pitch_deg - gimbal.min_pitch_deg};
+  return {turn_deg(previous->yaw_deg, view.yaw_deg),
+          std::abs(gimbal.clamp_pitch(view.pitch_deg) - gimbal.clamp_pitch(previous->pitch_deg))};
+}
+
+// The hold at a view (flights.h ViewHold): all of the orientation change may be left on arrival.
+ViewHold hold_after(const FlightTimeModel& model, const ViewPose* previous, const ViewPose& view) {
+  const auto [turn, tilt] = orientation_change(model.gimbal, previous, view);
+  return model.view_hold(turn, tilt);
+}
+
+// Flying a polyline while heading and pitch change by turn/tilt, spread along its length.
+double polyline_s(const FlightTimeModel& model, const std::vector<Vec3d>& polyline, double turn = 0.0, double tilt = 0.0) {
+  const double length = polyline_length(polyline);
+  double t = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const double share = length > 0.0 ? (polyline[i] - polyline[i - 1]).norm() / length : 1.0;
+    t += model.segment_s(polyline[i - 1], polyline[i], share * turn, share * tilt);
+  }
+  return length > 0.0 ? t : model.segment_s(Vec3d::Zero(), Vec3d::Zero(), turn, tilt);
+}
+
+// Flying the samples [first, last].
+double samples_s(const FlightTimeModel& model, const std::vector<PathSample>& samples, std::size_t first, std::size_t last) {
+  double t = 0.0;
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    t += model.segment_s(samples[i - 1].position, samples[i].position, turn_deg(samples[i - 1].yaw_deg, samples[i].yaw_deg),
+                         samples[i].pitch_deg - samples[i - 1].pitch_deg);
+  }
+  return t;
+}
+
 Flight make_flight(LegProvider& provider, const std::vector<ViewPose>& views, const TourResult& tour,
                    std::size_t first, std::size_t last, const Vec3d& home, const Airspace* airspace,
                    const TrajectoryOptions& options, const FlightTimeModel& model) {
@@ -380,9 +449,9 @@ Flight make_flight(LegProvider& provider, const std::vector<ViewPose>& views, co
   auto key_for = [&](std::size_t position) {
     const ViewPose& v = views[tour.order[position]];
     yaw = unwrap_near(v.yaw_deg, yaw);
-    return KeyNode{v.position, yaw, v.pitch_deg, static_cast<std::int64_t>(tour.order[position])};
+    return KeyNode{v.position, yaw, model.gimbal.clamp_pitch(v.pitch_deg), static_cast<std::int64_t>(tour.order[position])};
   };
-  keys.push_back({home, yaw, views[tour.order[first]].pitch_deg, -1});
+  keys.push_back({home, yaw, model.gimbal.clamp_pitch(views[tour.order[first]].pitch_deg), -1});
   legs.push_back(provider.transit(first));
   for (std::size_t p = first; p < last; ++p) {
     keys.push_back(key_for(p));
@@ -392,8 +461,10 @@ Flight make_flight(LegProvider& provider, const std::vector<ViewPose>& views, co
   std::reverse(back.begin(), back.end());
   legs.push_back(std::move(back));
   keys.push_back({home, keys.back().yaw_deg, keys.back().pitch_deg, -1});
+  std::vector<bool> fixed(legs.size(), false);
+  fixed.front() = fixed.back() = true;  // transits: climb, cruise, descend as planned
 
-  FlightBuilder builder(keys, legs, airspace, options);
+  FlightBuilder builder(keys, legs, fixed, airspace, options, model.gimbal);
   builder.build();
   Flight flight;
   std::vector<std::vector<std::size_t>> ranges;
@@ -404,12 +475,20 @@ Flight make_flight(LegProvider& provider, const std::vector<ViewPose>& views, co
   flight.spline_rerouted_legs = builder.spline_rerouted();
   flight.polyline_legs = builder.polyline_legs();
 
-  // Leg lengths along the path for the time estimate.
-  std::vector<double> leg_lengths;
-  for (const auto& r : ranges) leg_lengths.push_back(flight.samples[r[1]].distance_m - flight.samples[r[0]].distance_m);
-  const double out = leg_lengths.front(), back_m = leg_lengths.back();
-  std::vector<double> between(leg_lengths.begin() + 1, leg_lengths.end() - 1);
-  flight.duration_s = model.flight_s(out, between, back_m);
+  // The stop at every view (key nodes 1 .. n).
+  std::vector<ViewHold> holds;
+  for (std::size_t p = first; p < last; ++p) {
+    holds.push_back(hold_after(model, p == first ? nullptr : &views[tour.order[p - 1]], views[tour.order[p]]));
+  }
+  if (model.kind == TimeModel::T1) {
+    std::vector<double> leg_lengths;
+    for (const auto& r : ranges) leg_lengths.push_back(flight.samples[r[1]].distance_m - flight.samples[r[0]].distance_m);
+    const std::vector<double> between(leg_lengths.begin() + 1, leg_lengths.end() - 1);
+    flight.duration_s = model.t1_flight_s(leg_lengths.front(), between, leg_lengths.back());
+  } else {
+    flight.duration_s = samples_s(model, flight.samples, 0, flight.samples.size() - 1);
+    for (const ViewHold& h : holds) flight.duration_s += h.hold_s;
+  }
 
   // Waypoints: home, then per leg the simplified path and the view at its end.
   std::vector<std::size_t> keep{0};
@@ -431,7 +510,9 @@ Flight make_flight(LegProvider& provider, const std::vector<ViewPose>& views, co
       w.view = k.view;
       if (k.view >= 0) {
         w.yaw_deg = wrap_yaw_deg(views[static_cast<std::size_t>(k.view)].yaw_deg);
-        w.pitch_deg = views[static_cast<std::size_t>(k.view)].pitch_deg;
+        w.pitch_deg = k.pitch_deg;
+        w.hold_s = holds[key - 1].hold_s;
+        w.turn_s = holds[key - 1].turn_s;
       }
       ++key;
     }
@@ -469,6 +550,28 @@ void validate(const std::vector<ViewPose>& views, const TourResult& tour, const 
 
 }  // namespace
 
+std::size_t conform_to_flight_options(Trajectory& trajectory, const FlightOptions& options) {
+  const FlightTimeModel model = FlightTimeModel::from(options);
+  const ViewHold worst = hold_after(model, nullptr, ViewPose{});
+  std::size_t clamped = 0;
+  auto clamp = [&](double& pitch) {
+    const double inside = model.gimbal.clamp_pitch(pitch);
+    clamped += inside != pitch ? 1 : 0;
+    pitch = inside;
+  };
+  for (Flight& flight : trajectory.flights) {
+    for (PathSample& s : flight.samples) clamp(s.pitch_deg);
+    for (Waypoint& w : flight.waypoints) {
+      clamp(w.pitch_deg);
+      if (w.kind == WaypointKind::View && !(w.hold_s > 0.0)) {
+        w.hold_s = worst.hold_s;
+        w.turn_s = worst.turn_s;
+      }
+    }
+  }
+  return clamped;
+}
+
 Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult& tour, const Airspace* airspace,
                            const Vec3d& home, const TrajectoryOptions& trajectory_options,
                            const FlightOptions& flight_options) {
@@ -476,26 +579,52 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
   flight_options.check();
   validate(views, tour, airspace, home);
   const FlightTimeModel model = FlightTimeModel::from(flight_options);
+  // The vehicle stands on the ground below home (the lowest safe point): rising to home and
+  // landing from it count too.
+  double home_ground_z = airspace != nullptr ? airspace->ground_height(home.head<2>()) : home.z();
+  if (!std::isfinite(home_ground_z) || home_ground_z > home.z()) home_ground_z = home.z();
+  const Vec3d ground(home.x(), home.y(), home_ground_z);
+  const double ground_s = model.kind == TimeModel::T1 ? 0.0 : model.segment_s(ground, home) + model.segment_s(home, ground);
   LegProvider provider(views, tour, airspace, home, trajectory_options);
   const std::size_t n = views.size();
 
-  std::vector<double> leg_m(n > 0 ? n - 1 : 0);
-  for (std::size_t i = 0; i + 1 < n; ++i) leg_m[i] = polyline_length(provider.between(i));
-  auto out_m = [&](std::size_t i) { return provider.transit_estimate(i); };
+  // Times for the split: photo to photo along the (safe, unsmoothed) legs, take-off to the first
+  // photo, last photo to landing (transits estimated, see LegProvider::transit_estimate).
+  auto view_at = [&](std::size_t i) -> const ViewPose& { return views[tour.order[i]]; };
+  const bool t1 = model.kind == TimeModel::T1;
+  std::vector<double> leg_s(n > 0 ? n - 1 : 0);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const auto& leg = provider.between(i);
+    const auto [turn, tilt] = orientation_change(model.gimbal, &view_at(i), view_at(i + 1));
+    leg_s[i] = t1 ? model.t1_photo_leg_s(polyline_length(leg))
+                  : polyline_s(model, leg, turn, tilt) + model.view_hold(turn, tilt).hold_s;
+  }
+  auto out_s = [&](std::size_t i) {
+    const auto leg = provider.transit_estimate(i);
+    if (t1) return model.t1_transit_s(polyline_length(leg)) + model.settle_s;
+    return ground_s + polyline_s(model, leg) + hold_after(model, nullptr, view_at(i)).hold_s;
+  };
+  auto back_s = [&](std::size_t i) {
+    auto leg = provider.transit_estimate(i);
+    if (t1) return model.t1_transit_s(polyline_length(leg));
+    std::reverse(leg.begin(), leg.end());
+    return polyline_s(model, leg);
+  };
   auto describe = [&](std::size_t i) {
     return fmt::format("view {} at {}", tour.order[i], point_str(views[tour.order[i]].position));
   };
 
-  // Split on the polyline lengths (transits estimated), then measure the flights on the smooth,
+  // Split on these times, then measure the flights on the smooth,
   // routed path; a flight that came out too long triggers a split with a smaller budget.
   double budget = flight_options.max_flight_time_s;
   Trajectory trajectory;
   for (int attempt = 0;; ++attempt) {
-    const FlightRanges ranges = split_into_flights(n, leg_m, out_m, out_m, model, budget, describe);
+    const FlightRanges ranges = split_into_flights(n, leg_s, out_s, back_s, budget, describe);
     std::vector<Flight> flights;
     double worst_excess = 0.0;
     for (const auto& [first, last] : ranges) {
       flights.push_back(make_flight(provider, views, tour, first, last, home, airspace, trajectory_options, model));
+      flights.back().duration_s += ground_s;
       worst_excess = std::max(worst_excess, flights.back().duration_s - flight_options.max_flight_time_s);
     }
     if (worst_excess <= 0.0) {
@@ -511,8 +640,7 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
   }
 
   trajectory.home = home;
-  trajectory.home_ground_z = airspace != nullptr ? airspace->ground_height(home.head<2>()) : home.z();
-  if (!std::isfinite(trajectory.home_ground_z) || trajectory.home_ground_z > home.z()) trajectory.home_ground_z = home.z();
+  trajectory.home_ground_z = home_ground_z;
   std::size_t spline_rerouted = 0, polyline = 0;
   for (const Flight& f : trajectory.flights) {
     trajectory.distance_m += f.distance_m;
@@ -525,6 +653,15 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
   trajectory.details["spline_rerouted_legs"] = spline_rerouted;
   trajectory.details["polyline_legs"] = polyline;
   trajectory.details["tour_length_m"] = tour.length_m;
+  trajectory.details["time_model"] = t1 ? "t1" : "vehicle";
+  trajectory.details["vehicle"] = {{"name", model.vehicle.name},
+                                   {"horizontal_speed_mps", model.vehicle.horizontal_speed_mps},
+                                   {"climb_speed_mps", model.vehicle.climb_speed_mps},
+                                   {"descent_speed_mps", model.vehicle.descent_speed_mps},
+                                   {"yaw_rate_deg_s", model.vehicle.yaw_rate_deg_s}};
+  trajectory.details["gimbal"] = {{"min_pitch_deg", model.gimbal.min_pitch_deg},
+                                  {"max_pitch_deg", model.gimbal.max_pitch_deg},
+                                  {"rate_deg_s", model.gimbal.rate_deg_s}};
   spdlog::info("trajectory: {} flights, {} images, {:.0f} m, {:.1f} min estimated; {} legs routed around obstacles, "
                "{} splines rerouted with via-points, {} legs flown as polylines",
                trajectory.flights.size(), trajectory.images, trajectory.distance_m, trajectory.duration_s / 60.0,

@@ -6,6 +6,10 @@
 // fine spacing and checked against the airspace; a leg whose spline leaves it gets more
 // via-points along its safe polyline and the spline is interpolated again; a leg that stays
 // unsafe is flown along its polyline. An unsafe path is never returned: Error is thrown instead.
+// The transits from home and back are not splined: they climb straight up above home to a safe
+// transit height, fly level and descend straight to the view (never diving on the way). Heading
+// and gimbal pitch change linearly along each leg from one view's to the next (no overshoot), the
+// pitch within the camera's gimbal range (FlightOptions::gimbal).
 #include <cstdint>
 #include <vector>
 
@@ -34,8 +38,10 @@ struct Waypoint {
   WaypointKind kind = WaypointKind::Path;
   Vec3d position = Vec3d::Zero();
   double yaw_deg = 0.0;
-  double pitch_deg = 0.0;
-  std::int64_t view = -1;  ///< index into the views for kind View
+  double pitch_deg = 0.0;      ///< within the camera's gimbal range
+  std::int64_t view = -1;      ///< index into the views for kind View
+  double hold_s = 0.0;         ///< kind View: the stop before the photo (whole seconds, flights.h ViewHold)
+  double turn_s = 0.0;         ///< kind View: the part of the hold reserved for the heading still to turn
 };
 
 struct Flight {
@@ -43,7 +49,7 @@ struct Flight {
   std::vector<PathSample> samples;   ///< home → views → home at sample_spacing_m
   std::vector<Waypoint> waypoints;
   double distance_m = 0.0;
-  double duration_s = 0.0;           ///< t1 estimate (flights.h)
+  double duration_s = 0.0;           ///< flights.time_model's estimate (flights.h), take-off to landing
   std::size_t images = 0;
   std::size_t routed_legs = 0;       ///< legs whose straight line was unsafe (routed around)
   std::size_t spline_rerouted_legs = 0;  ///< legs that needed extra via-points
@@ -68,6 +74,11 @@ struct Trajectory {
 Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult& tour, const Airspace* airspace,
                            const Vec3d& home, const TrajectoryOptions& trajectory_options,
                            const FlightOptions& flight_options);
+
+/// Readies a finished trajectory (e.g. read back from trajectory.json) for the mission writers:
+/// every sample and waypoint pitch within `options.gimbal`, and a view without a hold (files from
+/// before holds existed) the worst-case hold of flights.h. Returns the number of pitches clamped.
+std::size_t conform_to_flight_options(Trajectory& trajectory, const FlightOptions& options);
 
 /// trajectory.json: home, totals, and per flight the views, waypoints and samples.
 nlohmann::json trajectory_to_json(const Trajectory& trajectory);

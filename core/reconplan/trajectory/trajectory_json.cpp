@@ -60,8 +60,13 @@ nlohmann::json trajectory_to_json(const Trajectory& t) {
     jf["polyline_legs"] = f.polyline_legs;
     nlohmann::json wps = nlohmann::json::array();
     for (const Waypoint& w : f.waypoints) {
-      wps.push_back({{"kind", kind_name(w.kind)}, {"position", vec_json(w.position)}, {"yaw_deg", w.yaw_deg},
-                     {"pitch_deg", w.pitch_deg}, {"view", w.view}});
+      nlohmann::json jw{{"kind", kind_name(w.kind)}, {"position", vec_json(w.position)}, {"yaw_deg", w.yaw_deg},
+                        {"pitch_deg", w.pitch_deg}, {"view", w.view}};
+      if (w.kind == WaypointKind::View) {
+        jw["hold_s"] = w.hold_s;
+        jw["turn_s"] = w.turn_s;
+      }
+      wps.push_back(std::move(jw));
     }
     jf["waypoints"] = std::move(wps);
     // Samples as compact rows: x, y, z, yaw_deg, pitch_deg, distance_m, view.
@@ -108,6 +113,9 @@ Trajectory trajectory_from_json(const nlohmann::json& j) {
         w.yaw_deg = member(jw, "yaw_deg", where + " waypoint").get<double>();
         w.pitch_deg = member(jw, "pitch_deg", where + " waypoint").get<double>();
         w.view = member(jw, "view", where + " waypoint").get<std::int64_t>();
+        // Older files have no holds: write_missions then falls back to flights.waypoint_hold_s.
+        w.hold_s = jw.value("hold_s", 0.0);
+        w.turn_s = jw.value("turn_s", 0.0);
         f.waypoints.push_back(w);
       }
       for (const auto& row : member(jf, "samples", where)) {

@@ -57,7 +57,9 @@ TrajectoryOptions TrajectoryOptions::from_config(const ConfigNode& section) {
 
 void FlightOptions::check() const {
   require_positive(max_flight_time_s, "flights", "max_flight_time_s");
-  require_positive(max_speed_mps, "flights", "max_speed_mps");
+  require_positive(acceptance_radius_m, "flights", "acceptance_radius_m");
+  vehicle.check();
+  gimbal.check();
   if (!(image_interval_s >= 0.0) || !std::isfinite(image_interval_s)) {
     throw ConfigError("flights.image_interval_s must be >= 0, got " + std::to_string(image_interval_s));
   }
@@ -69,13 +71,28 @@ void FlightOptions::check() const {
 
 ParameterSchema FlightOptions::schema() {
   const FlightOptions d;
+  const VehicleLimits& v = d.vehicle;
   ParameterSchema s;
   s.real("max_flight_time_s", d.max_flight_time_s).range(10, 36000).with_unit("s")
       .describe("battery: the longest flight, take-off to landing (§6.3: 8 minutes)");
   s.real("image_interval_s", d.image_interval_s).range(0, 600).with_unit("s")
       .describe("the camera needs this long between two images");
-  s.real("max_speed_mps", d.max_speed_mps).range(0.1, 50).with_unit("m/s").describe("maximum flight speed");
-  s.real("waypoint_hold_s", d.waypoint_hold_s).range(0, 600).with_unit("s").describe("hover time at each view");
+  s.text("vehicle", v.name).one_of(vehicle_preset_names())
+      .describe("vehicle preset: horizontal, climb and descent speeds and yaw rate (the keys below override it)");
+  s.real("max_speed_mps", v.horizontal_speed_mps).range(0.1, 50).with_unit("m/s")
+      .describe("horizontal speed (default: the vehicle preset's)");
+  s.real("climb_speed_mps", v.climb_speed_mps).range(0.1, 20).with_unit("m/s")
+      .describe("climb speed (default: the vehicle preset's)");
+  s.real("descent_speed_mps", v.descent_speed_mps).range(0.1, 20).with_unit("m/s")
+      .describe("descent speed (default: the vehicle preset's)");
+  s.real("yaw_rate_deg_s", v.yaw_rate_deg_s).range(1, 720).with_unit("deg/s")
+      .describe("heading turn rate (default: the vehicle preset's)");
+  s.text("time_model", "vehicle").one_of({"vehicle", "t1"})
+      .describe("flight time: vehicle (speeds, climb, descent, turns, holds) or t1 (the paper's)");
+  s.real("waypoint_hold_s", d.waypoint_hold_s).range(0, 600).with_unit("s")
+      .describe("settle time: hover still at each view before the photo");
+  s.real("acceptance_radius_m", d.acceptance_radius_m).range(0.1, 20).with_unit("m")
+      .describe("mission waypoints count as reached within this distance");
   return s;
 }
 
@@ -84,8 +101,18 @@ FlightOptions FlightOptions::from_config(const ConfigNode& section) {
   FlightOptions o;
   o.max_flight_time_s = p.get_real("max_flight_time_s");
   o.image_interval_s = p.get_real("image_interval_s");
-  o.max_speed_mps = p.get_real("max_speed_mps");
+  o.vehicle = vehicle_preset(p.get_string("vehicle"));
+  // A value given in the config overrides the preset's; the schema's defaults are generic's.
+  auto override_real = [&](const char* name, double& field) {
+    if (p.was_given(name)) field = p.get_real(name);
+  };
+  override_real("max_speed_mps", o.vehicle.horizontal_speed_mps);
+  override_real("climb_speed_mps", o.vehicle.climb_speed_mps);
+  override_real("descent_speed_mps", o.vehicle.descent_speed_mps);
+  override_real("yaw_rate_deg_s", o.vehicle.yaw_rate_deg_s);
+  o.time_model = p.get_string("time_model") == "t1" ? TimeModel::T1 : TimeModel::Vehicle;
   o.waypoint_hold_s = p.get_real("waypoint_hold_s");
+  o.acceptance_radius_m = p.get_real("acceptance_radius_m");
   if (const ConfigNode* home = section.is_map() ? section.find("home") : nullptr) {
     if (home->is_scalar() && home->text() == "auto") {
       o.home.reset();

@@ -4,15 +4,21 @@
 // trajectory:                       | flights:
 //   sample_spacing_m: 0.5           |   max_flight_time_s: 480   (8 minutes, §6.3)
 //   max_reroute_iterations: 6       |   image_interval_s: 2
-//   polyline_fallback: true         |   max_speed_mps: 5
-//   route_resolution_m: 2           |   waypoint_hold_s: 0
-//   waypoint_tolerance_m: 1         |   home: auto               (or [x, y, z] in ENU metres)
-//   vertical_takeoff: true          |
+//   polyline_fallback: true         |   vehicle: generic         (speeds and yaw rate, see vehicle.h)
+//   route_resolution_m: 2           |   max_speed_mps / climb_speed_mps / descent_speed_mps /
+//   waypoint_tolerance_m: 1         |     yaw_rate_deg_s: the preset's unless given
+//   vertical_takeoff: true          |   time_model: vehicle      (or t1, the paper's)
+//                                   |   waypoint_hold_s: 1       (settle time at each view)
+//                                   |   acceptance_radius_m: 0.5
+//                                   |   home: auto               (or [x, y, z] in ENU metres)
+// The gimbal (pitch range, tilt rate) is the camera's: callers copy it into FlightOptions::gimbal.
 #include <optional>
 
+#include "reconplan/camera/gimbal.h"
 #include "reconplan/config/config_node.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/geometry/types.h"
+#include "reconplan/trajectory/vehicle.h"
 
 namespace reconplan {
 
@@ -37,11 +43,16 @@ struct TrajectoryOptions {
   static TrajectoryOptions from_config(const ConfigNode& section);
 };
 
+enum class TimeModel { Vehicle, T1 };  ///< see flights.h
+
 struct FlightOptions {
   double max_flight_time_s = 480.0;  ///< battery: the longest flight, take-off to landing
   double image_interval_s = 2.0;     ///< the camera needs this long between images
-  double max_speed_mps = 5.0;
-  double waypoint_hold_s = 0.0;      ///< hover at each view (added to the time per image)
+  VehicleLimits vehicle;             ///< speeds and yaw rate (flights.vehicle and its overrides)
+  TimeModel time_model = TimeModel::Vehicle;
+  double waypoint_hold_s = 1.0;      ///< settle: hover still at each view before the photo
+  double acceptance_radius_m = 0.5;  ///< a mission waypoint counts as reached within this distance
+  Gimbal gimbal;                     ///< the camera's gimbal (not a flights key; set by the caller)
   std::optional<Vec3d> home;         ///< none: automatic (see auto_home)
 
   void check() const;
