@@ -619,7 +619,16 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
   double budget = flight_options.max_flight_time_s;
   Trajectory trajectory;
   for (int attempt = 0;; ++attempt) {
-    const FlightRanges ranges = split_into_flights(n, leg_s, out_s, back_s, budget, describe);
+    FlightRanges ranges;
+    try {
+      ranges = split_into_flights(n, leg_s, out_s, back_s, budget, describe);
+    } catch (const InputError& e) {
+      if (attempt == 0) throw;
+      // The budget was lowered below the battery because smoothed flights came out longer.
+      throw InputError(fmt::format("{} (the split keeps {:.0f} s of the {:.0f} s battery in reserve because the "
+                                   "smoothed flights came out longer than their legs)",
+                                   e.what(), flight_options.max_flight_time_s - budget, flight_options.max_flight_time_s));
+    }
     std::vector<Flight> flights;
     double worst_excess = 0.0;
     for (const auto& [first, last] : ranges) {
