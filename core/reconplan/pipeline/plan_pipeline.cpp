@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "reconplan/airspace/min_distance_airspace.h"
@@ -152,7 +153,16 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   stages.run("engine", [&] {
     const SamplingOptions sampling =
         sampling_options(bind_parameters(sampling_schema(), section(root, "sampling"), "sampling"), seed);
-    const EngineOptions engine = engine_options(bind_parameters(engine_schema(), section(root, "engine"), "engine"));
+    const ParameterSet engine_params = bind_parameters(engine_schema(), section(root, "engine"), "engine");
+    const EngineOptions engine = engine_options(engine_params);
+    // Views the camera's gimbal cannot point would be flown at its stop: refuse them up front.
+    const Gimbal gimbal = gimbal_from_parameters(camera_params);
+    if (engine.min_pitch_deg < gimbal.min_pitch_deg || engine.max_pitch_deg > gimbal.max_pitch_deg) {
+      engine_params.fail(engine.max_pitch_deg > gimbal.max_pitch_deg ? "max_pitch_deg" : "min_pitch_deg",
+                         fmt::format("the pitch range [{}, {}] deg leaves the camera's gimbal range [{}, {}] deg; "
+                                     "narrow it or set camera.min_gimbal_pitch_deg / max_gimbal_pitch_deg",
+                                     engine.min_pitch_deg, engine.max_pitch_deg, gimbal.min_pitch_deg, gimbal.max_pitch_deg));
+    }
     auto heuristic = registry.create_from_config<Heuristic>(section(root, "heuristic"), "heuristic");
     auto backend = select_backend(registry, section(root, "backend"));
     // Samples go on what a camera can see; the whole closed proxy still occludes (see
