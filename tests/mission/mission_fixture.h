@@ -42,7 +42,8 @@ struct MissionFixture {
   Vec3d home{3, 3, 1};
   Trajectory trajectory;
   GeodeticOrigin origin{47.3769, 8.5417, 408.0};
-  EnuConverter converter{origin};
+  EnuConverter converter{origin};  ///< decodes what the writers wrote
+  std::unique_ptr<GeodeticFrame> frame = make_tangent_plane_frame(origin, "auto");
 
   FlightOptions flight_options;
 
@@ -55,7 +56,7 @@ struct MissionFixture {
     return MissionContext{views,
                           trajectory,
                           camera_preset("sony-nex7"),
-                          geodetic ? &converter : nullptr,
+                          geodetic ? frame.get() : nullptr,
                           airspace.bounds(),
                           flight_options.vehicle.horizontal_speed_mps,
                           flight_options.waypoint_hold_s,

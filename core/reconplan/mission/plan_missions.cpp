@@ -64,17 +64,49 @@ nlohmann::json MissionSummary::to_json() const {
           {"home", {trajectory.home.x(), trajectory.home.y(), trajectory.home.z()}},
           {"details", trajectory.details},
           {"files", std::move(written)},
-          {"skipped_formats", skipped}};
+          {"skipped_formats", skipped},
+          {"georeference", georeference}};
+}
+
+std::unique_ptr<GeodeticFrame> resolve_geodetic_frame(const MissionOptions& mission, const proxy::Georeference* input_crs,
+                                                      std::vector<std::string>& warnings) {
+  if (input_crs != nullptr && input_crs->known()) {
+    if (mission.geodetic_origin) {
+      warnings.push_back("mission.geodetic_origin is ignored: the input is georeferenced (" + input_crs->crs_name +
+                         "); positions come from its CRS");
+    }
+    try {
+      return make_crs_frame(*input_crs, mission.vertical_datum);
+    } catch (const InputError& e) {
+      warnings.push_back(std::string("no latitude/longitude: ") + e.what());
+      return nullptr;
+    }
+  }
+  if (mission.geodetic_origin) return make_tangent_plane_frame(*mission.geodetic_origin, mission.vertical_datum);
+  return nullptr;
 }
 
 MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajectory& trajectory, const Camera& camera,
                               const MissionOptions& mission, const FlightOptions& flights,
-                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir) {
+                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir,
+                              const proxy::Georeference* input_crs) {
+  mission.check();
+  std::vector<std::string> warnings;
+  const std::unique_ptr<GeodeticFrame> frame = resolve_geodetic_frame(mission, input_crs, warnings);
+  return write_missions(views, trajectory, camera, mission, flights, geofence, out_dir, frame.get(), std::move(warnings));
+}
+
+MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajectory& trajectory, const Camera& camera,
+                              const MissionOptions& mission, const FlightOptions& flights,
+                              const std::optional<Box3d>& geofence, const std::filesystem::path& out_dir,
+                              const GeodeticFrame* frame, std::vector<std::string> warnings) {
   mission.check();
   MissionSummary summary;
   summary.trajectory = trajectory;
-  std::optional<EnuConverter> converter;
-  if (mission.geodetic_origin) converter.emplace(*mission.geodetic_origin);
+  if (frame) {
+    for (const auto& w : frame->warnings()) warnings.push_back(w);
+    summary.georeference = frame->to_json();
+  }
   // Every file gets what is flown: pitches within the camera's gimbal range, a hold at every view.
   Trajectory flown = trajectory;
   std::size_t clamped = conform_to_flight_options(flown, flights);
@@ -85,17 +117,28 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
     v.pitch_deg = inside;
   }
   if (clamped > 0) {
-    spdlog::warn("mission: {} pitches outside the gimbal's range [{}, {}] deg were clamped to it (camera "
-                 "min_gimbal_pitch_deg / max_gimbal_pitch_deg; engine.max_pitch_deg limits the planned views)",
-                 clamped, flights.gimbal.min_pitch_deg, flights.gimbal.max_pitch_deg);
+    warnings.push_back(fmt::format("{} pitches outside the gimbal's range [{}, {}] deg were clamped to it (camera "
+                                   "min_gimbal_pitch_deg / max_gimbal_pitch_deg; engine.max_pitch_deg limits the "
+                                   "planned views)",
+                                   clamped, flights.gimbal.min_pitch_deg, flights.gimbal.max_pitch_deg));
   }
-  const MissionContext ctx{flown_views, flown, camera, converter ? &*converter : nullptr, geofence,
-                           flights.vehicle.horizontal_speed_mps, flights.waypoint_hold_s, flights.acceptance_radius_m,
-                           flights.vehicle.yaw_rate_deg_s, flights.gimbal};
+  for (const auto& w : warnings) spdlog::warn("mission: {}", w);
+  const MissionContext ctx{flown_views, flown, camera, frame, geofence, flights.vehicle.horizontal_speed_mps,
+                           flights.waypoint_hold_s, flights.acceptance_radius_m, flights.vehicle.yaw_rate_deg_s,
+                           flights.gimbal};
   FileWriter out(out_dir);
+  const std::string georeference_text = frame ? summary.georeference.dump(1) + "\n" : std::string();
+  if (frame) out.write("georeference.json", georeference_text);
   for (const std::string& format : mission.formats) {
-    if (MissionOptions::needs_geodetic(format) && !converter) {
-      summary.skipped.push_back(format + ": needs mission.geodetic_origin (lat, lon, h)");
+    if (MissionOptions::needs_geodetic(format) && !frame) {
+      summary.skipped.push_back(format +
+                                ": needs latitude/longitude: a georeferenced input (CityJSON referenceSystem, GeoTIFF "
+                                "CRS, or proxy.crs for PLY/OBJ/OFF and point clouds) or mission.geodetic_origin "
+                                "{lat, lon, h}");
+      continue;
+    }
+    if (format == "geojson" && !frame->has_ellipsoidal_heights()) {
+      summary.skipped.push_back("geojson: needs WGS 84 ellipsoidal heights (RFC 7946): " + frame->ellipsoidal_unavailable());
       continue;
     }
     if (format == "views_csv") {
@@ -110,6 +153,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
       out.write("colmap/cameras.txt", colmap_cameras_txt(camera));
       out.write("colmap/images.txt", colmap_images_txt(ctx, mission.colmap_image_extension));
       out.write("colmap/points3D.txt", colmap_points3d_txt());
+      if (frame) out.write("colmap/georeference.json", georeference_text);
     } else if (format == "qgc") {
       for (std::size_t f = 0; f < trajectory.flights.size(); ++f) {
         for (const std::string& flavour : mission.flavours) {
@@ -132,7 +176,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
       }
     }
   }
-  for (const auto& s : summary.skipped) spdlog::info("mission: skipped {}", s);
+  for (const auto& s : summary.skipped) spdlog::warn("mission: skipped {}", s);
   summary.files = std::move(out.files);
   spdlog::info("mission: wrote {} files to {}", summary.files.size(), out_dir.string());
   return summary;
@@ -140,7 +184,7 @@ MissionSummary write_missions(const std::vector<ViewPose>& views, const Trajecto
 
 MissionSummary plan_missions(const std::vector<ViewPose>& views, const TourResult& tour, const Airspace* airspace,
                              const Camera& camera, const PlanMissionOptions& options,
-                             const std::filesystem::path& out_dir) {
+                             const std::filesystem::path& out_dir, const proxy::Georeference* input_crs) {
   if (views.empty()) throw InputError("mission: no views to plan flights for");
   if (tour.legs.empty() || tour.legs.front().empty()) throw InputError("mission: the tour has no legs (was it solved?)");
   options.mission.check();
@@ -148,7 +192,7 @@ MissionSummary plan_missions(const std::vector<ViewPose>& views, const TourResul
   const Trajectory trajectory = plan_trajectory(views, tour, airspace, home, options.trajectory, options.flights);
   std::optional<Box3d> geofence;
   if (airspace != nullptr) geofence = airspace->bounds();
-  return write_missions(views, trajectory, camera, options.mission, options.flights, geofence, out_dir);
+  return write_missions(views, trajectory, camera, options.mission, options.flights, geofence, out_dir, input_crs);
 }
 
 }  // namespace reconplan

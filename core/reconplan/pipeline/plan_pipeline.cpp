@@ -14,10 +14,9 @@
 #include "reconplan/io/view_io.h"
 #include "reconplan/mission/plan_missions.h"
 #include "reconplan/optimize/optimizer.h"
-#include "reconplan/pipeline/backend_selection.h"
 #include "reconplan/pipeline/camera_section.h"
 #include "reconplan/pipeline/plan_config.h"
-#include "reconplan/pipeline/planning_surface.h"
+#include "reconplan/pipeline/plan_engine.h"
 #include "reconplan/pipeline/stage_timer.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
@@ -94,7 +93,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   const PluginRegistry registry = PluginRegistry::discover(paths);
   validate_plan_config(root, registry);
 
-  const std::uint64_t seed = root.find("seed") ? static_cast<std::uint64_t>(root.at("seed").as_int()) : 1;
+  const std::uint64_t seed = plan_seed(root);
   PlanOutcome outcome;
   outcome.output_dir = output_dir_of(root, options);
   const std::filesystem::path& out = outcome.output_dir;
@@ -151,11 +150,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   const Camera camera = camera_from_parameters(camera_params);
   std::unique_ptr<EngineSession> session;
   stages.run("engine", [&] {
-    const SamplingOptions sampling =
-        sampling_options(bind_parameters(sampling_schema(), section(root, "sampling"), "sampling"), seed);
+    // Views the camera's gimbal cannot point would be flown at its stop: refuse them up front.
     const ParameterSet engine_params = bind_parameters(engine_schema(), section(root, "engine"), "engine");
     const EngineOptions engine = engine_options(engine_params);
-    // Views the camera's gimbal cannot point would be flown at its stop: refuse them up front.
     const Gimbal gimbal = gimbal_from_parameters(camera_params);
     if (engine.min_pitch_deg < gimbal.min_pitch_deg || engine.max_pitch_deg > gimbal.max_pitch_deg) {
       engine_params.fail(engine.max_pitch_deg > gimbal.max_pitch_deg ? "max_pitch_deg" : "min_pitch_deg",
@@ -163,12 +160,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
                                      "narrow it or set camera.min_gimbal_pitch_deg / max_gimbal_pitch_deg",
                                      engine.min_pitch_deg, engine.max_pitch_deg, gimbal.min_pitch_deg, gimbal.max_pitch_deg));
     }
-    auto heuristic = registry.create_from_config<Heuristic>(section(root, "heuristic"), "heuristic");
-    auto backend = select_backend(registry, section(root, "backend"));
-    // Samples go on what a camera can see; the whole closed proxy still occludes (see
-    // planning_surface.h). Only height-map proxies carry the artificial bottom and skirt faces.
-    TriangleMesh surface = planning_surface(proxy, proxy_opts);
-    session = make_engine_session(std::move(surface), camera, sampling, engine, std::move(heuristic), std::move(backend));
+    session = make_plan_engine(root, registry, proxy, proxy_opts, camera);
     return session->describe();
   });
   Backend& backend = *session->backend;
@@ -279,7 +271,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     stages.run("missions", [&] {
       const MissionOptions mission = MissionOptions::from_config(section(root, "mission"));
       const MissionSummary written =
-          write_missions(views, trajectory, camera, mission, flight_options, airspace->bounds(), out);
+          write_missions(views, trajectory, camera, mission, flight_options, airspace->bounds(), out, &proxy.georeference);
       nlohmann::json list = nlohmann::json::array();
       for (const auto& f : written.files) list.push_back(f.string());
       files["missions"] = list;

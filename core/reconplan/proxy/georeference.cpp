@@ -16,6 +16,12 @@ nlohmann::json Georeference::to_json() const {
   return j;
 }
 
+std::string Georeference::definition() const {
+  if (!wkt.empty()) return wkt;
+  if (epsg != 0) return "EPSG:" + std::to_string(epsg);
+  return crs_name;
+}
+
 int parse_epsg_code(const std::string& crs_name) {
   static const std::regex patterns[] = {
       std::regex(R"(^\s*EPSG\s*:\s*(\d+)\s*$)", std::regex::icase),
@@ -32,11 +38,6 @@ int parse_epsg_code(const std::string& crs_name) {
       }
     }
   return 0;
-}
-
-Vec3d local_origin_for(const Vec3d& lo, const Vec3d& hi) {
-  const Vec3d center = 0.5 * (lo + hi);
-  return {std::round(center.x()), std::round(center.y()), 0.0};
 }
 
 }  // namespace reconplan::proxy

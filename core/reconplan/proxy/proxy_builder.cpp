@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/point_cloud_io.h"
 #include "reconplan/proxy/cityjson_reader.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/proxy/height_map_filters.h"
@@ -121,9 +122,26 @@ void nadir_capture(const TriangleMesh& scene, const ProxyOptions& options, Proxy
   height_map_proxy(std::move(map), options, options.median_filter, options.fill_holes, proxy);
 }
 
+/// The CRS a file names: WKT, an EPSG code ("EPSG:32631") or another definition PROJ reads
+/// ("EPSG:32631+5773"), kept as written (Georeference::definition()).
+void set_crs(Georeference& georeference, const std::string& crs) {
+  const bool wkt = crs.find('[') != std::string::npos;
+  georeference.epsg = parse_epsg_code(crs);
+  georeference.wkt = wkt ? crs : std::string();
+  georeference.crs_name = wkt ? std::string() : crs;
+}
+
+/// A mesh file in double precision, shifted to its centre after the file's own offset.
+TriangleMesh read_mesh_shifted(const std::filesystem::path& path, Georeference& georeference) {
+  Vec3d shift;
+  TriangleMesh mesh = read_mesh(path, shift);
+  georeference.origin += shift;
+  return mesh;
+}
+
 void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
   const std::string what = options.path.string();
-  PointCloud cloud = read_point_cloud_ply(options.path);
+  PointCloud cloud = read_point_cloud(options.path);  // PLY or LAS, shifted in double (local_frame.h)
   if (cloud.positions.empty()) throw InputError(what + ": the point cloud has no points");
   std::vector<Vec3f> points;
   points.reserve(cloud.positions.size());
@@ -139,13 +157,14 @@ void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
                      " points has finite coordinates (all NaN or infinite)");
   proxy.statistics["points"] = points.size();
   proxy.statistics["points_dropped_nonfinite"] = cloud.positions.size() - points.size();
-  // Clouds in projected coordinates are moved near the origin (their float precision is already
-  // what the file gave, but the mesh should not lose more).
-  if (std::max(lo.head<2>().cwiseAbs().maxCoeff(), hi.head<2>().cwiseAbs().maxCoeff()) > 1e5) {
-    proxy.georeference.origin = local_origin_for(lo, hi);
-    for (Vec3f& p : points) p = (p.cast<double>() - proxy.georeference.origin).cast<float>();
-    lo -= proxy.georeference.origin;
-    hi -= proxy.georeference.origin;
+  // The reader's shift to the cloud's centre comes after the file's own offset (proxy.crs_offset).
+  proxy.georeference.origin += cloud.origin;
+  if (!cloud.crs.empty()) {
+    if (options.crs.empty()) {
+      set_crs(proxy.georeference, cloud.crs);
+    } else if (options.crs != cloud.crs) {
+      spdlog::warn("proxy: the point cloud's reference system {} is replaced by proxy.crs = {}", cloud.crs, options.crs);
+    }
   }
   const Vec2d extent = (hi - lo).head<2>();
   if (!(extent.x() > 1e-6) || !(extent.y() > 1e-6))
@@ -211,6 +230,22 @@ void dsm_proxy(const ProxyOptions& options, Proxy& proxy) {
   height_map_proxy(std::move(map), options, options.median_filter, options.fill_holes, proxy);
 }
 
+
+/// proxy.crs and proxy.crs_offset: the reference system of an input that has none of its own (or
+/// a wrong one).
+void apply_crs_option(const ProxyOptions& options, Proxy& proxy) {
+  if (options.source == ProxySource::Mesh || options.source == ProxySource::PointCloud)
+    proxy.georeference.origin = options.crs_offset;
+  if (options.crs.empty()) return;
+  if (proxy.georeference.known() && proxy.georeference.definition() != options.crs)
+    spdlog::warn("proxy: the input's reference system {} is replaced by proxy.crs = {}",
+                 proxy.georeference.crs_name.empty() ? proxy.georeference.definition() : proxy.georeference.crs_name,
+                 options.crs);
+  proxy.georeference.crs_name = options.crs;
+  proxy.georeference.epsg = parse_epsg_code(options.crs);
+  proxy.georeference.wkt.clear();
+}
+
 }  // namespace
 
 const char* proxy_source_name(ProxySource source) {
@@ -221,6 +256,9 @@ const char* proxy_source_name(ProxySource source) {
 
 void ProxyOptions::check() const {
   auto bad = [](const std::string& field, const std::string& why) { throw ConfigError("proxy: " + field + " " + why); };
+  if (!crs_offset.allFinite()) bad("crs_offset", "must be three finite numbers");
+  if (crs_offset != Vec3d::Zero() && source != ProxySource::Mesh && source != ProxySource::PointCloud)
+    bad("crs_offset", "applies to mesh and point_cloud inputs only (a dsm or cityjson is in CRS coordinates)");
   if (source != ProxySource::NadirCapture && path.empty())
     bad("path", std::string("is required for source ") + proxy_source_name(source));
   if (!(cell_size_m >= 0)) bad("cell_size_m", "must be >= 0 (0: automatic)");
@@ -236,7 +274,7 @@ ParameterSchema proxy_schema() {
   for (const auto& n : kSources) names.emplace_back(n.name);
   s.text("source", "nadir_capture").one_of(names)
       .describe("what the proxy is built from: nadir_capture (of the built-in scene), mesh, point_cloud, dsm, cityjson");
-  s.text("path", "").describe("input file for mesh (OBJ/PLY/OFF), point_cloud (PLY), dsm (GeoTIFF, any GDAL raster), cityjson");
+  s.text("path", "").describe("input file for mesh (OBJ/PLY/OFF), point_cloud (PLY or LAS), dsm (GeoTIFF, any GDAL raster), cityjson");
   s.real("cell_size_m", 0.0).range(0.0, 1000.0).with_unit("m")
       .describe("height map cell; 0 = 2 x gsd (nadir_capture, point_cloud), the pixel size (dsm), automatic (mesh, cityjson)");
   s.real("gsd_m", 0.0).range(0.0, 100.0).with_unit("m")
@@ -251,6 +289,10 @@ ParameterSchema proxy_schema() {
   s.real("ground_margin_m", 10.0).range(0.0, 10000.0).with_unit("m")
       .describe("cityjson: the ground plane extends this far beyond the buildings");
   s.integer("max_cells", 50'000'000).range(1, 2'000'000'000).describe("largest height map allowed (memory guard)");
+  s.text("crs", "").describe("reference system of the input (EPSG:32631, EPSG:32631+5773, a WKT): needed by mesh and "
+                             "point_cloud inputs for lat/lon missions; replaces a dsm's or cityjson's own");
+  s.real_list("crs_offset", {0.0, 0.0, 0.0}).with_unit("m")
+      .describe("mesh, point_cloud: CRS coordinates of the file's (0, 0, 0), for models exported with an offset");
   return s;
 }
 
@@ -278,6 +320,13 @@ ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::pa
   o.remesh = params.get_bool("remesh");
   o.ground_margin_m = params.get_real("ground_margin_m");
   o.max_cells = params.get_int("max_cells");
+  o.crs = params.get_string("crs");
+  const std::vector<double>& offset = params.get_real_list("crs_offset");
+  if (offset.size() != 3) params.fail("crs_offset", "proxy.crs_offset needs three numbers [x, y, z] (CRS metres)");
+  o.crs_offset = Vec3d(offset[0], offset[1], offset[2]);
+  if (o.crs_offset != Vec3d::Zero() && o.source != ProxySource::Mesh && o.source != ProxySource::PointCloud)
+    params.fail("crs_offset", "proxy.crs_offset applies to mesh and point_cloud inputs only (a " + source +
+                                  " is in CRS coordinates already)");
   o.check();
   return o;
 }
@@ -296,13 +345,16 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
       nadir_capture(*scene, options, proxy);
       break;
     case ProxySource::PointCloud:
+      apply_crs_option(options, proxy);
       point_cloud_proxy(options, proxy);
       break;
     case ProxySource::Dsm:
       dsm_proxy(options, proxy);
+      apply_crs_option(options, proxy);
       break;
     case ProxySource::Mesh:
-      mesh_proxy(read_mesh(options.path), options, options.path.string(), proxy);
+      apply_crs_option(options, proxy);
+      mesh_proxy(read_mesh_shifted(options.path, proxy.georeference), options, options.path.string(), proxy);
       break;
     case ProxySource::CityJson: {
       CityJsonOptions city_options;
@@ -314,6 +366,7 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
                                       {"surfaces", model.surfaces},   {"skipped_surfaces", model.skipped_surfaces},
                                       {"lods", model.lods_available}, {"lod", options.lod.empty() ? "highest" : options.lod}};
       mesh_proxy(std::move(model.mesh), options, options.path.string(), proxy);
+      apply_crs_option(options, proxy);
       break;
     }
   }

@@ -113,7 +113,7 @@ Trajectory trajectory_from_json(const nlohmann::json& j) {
         w.yaw_deg = member(jw, "yaw_deg", where + " waypoint").get<double>();
         w.pitch_deg = member(jw, "pitch_deg", where + " waypoint").get<double>();
         w.view = member(jw, "view", where + " waypoint").get<std::int64_t>();
-        // Older files have no holds: write_missions then falls back to flights.waypoint_hold_s.
+        // Older files have no holds: write_missions gives such views the worst-case hold.
         w.hold_s = jw.value("hold_s", 0.0);
         w.turn_s = jw.value("turn_s", 0.0);
         f.waypoints.push_back(w);
