@@ -66,11 +66,11 @@ trajectory:
 flights:
   max_flight_time_s: 480      # battery (8 minutes, §6.3)
   image_interval_s: 2
-  vehicle: generic            # generic, px4, ardupilot-copter: the speeds below default to its
-  max_speed_mps: 5            # horizontal
-  climb_speed_mps: 3
-  descent_speed_mps: 2
-  yaw_rate_deg_s: 60
+  vehicle: generic            # generic (5 m/s, 3 up, 2 down, 60 deg/s yaw), px4, ardupilot-copter
+  # max_speed_mps: 5          # each of these, when given, overrides the preset's value
+  # climb_speed_mps: 3
+  # descent_speed_mps: 2
+  # yaw_rate_deg_s: 60
   time_model: vehicle         # vehicle (speeds, climbs, turns, holds) or t1 (the paper's)
   waypoint_hold_s: 1          # settle: hover still at each view before the photo
   acceptance_radius_m: 0.5    # written on every mission waypoint

@@ -154,8 +154,15 @@ def check_qgc(path, flavour, inner, ground, ground_amsl, ref, report):
     report.latlon(home[0], home[1], lat, lon, f"{path} plannedHomePosition")
     report.height(home[2], ground_amsl, f"{path} plannedHomePosition AMSL")
     items = mission["items"]
-    nav = [i for i, item in enumerate(items) if item["command"] == 16]
+    # ArduPilot holds at a view on a second NAV_WAYPOINT at the same place, after the capture (2000).
+    stays = [i for i, item in enumerate(items)
+             if flavour != "px4" and item["command"] == 16 and i > 0 and items[i - 1]["command"] == 2000]
+    nav = [i for i, item in enumerate(items) if item["command"] == 16 and i not in stays]
     report.require(len(nav) == len(inner), f"{path}: {len(nav)} NAV_WAYPOINTs for {len(inner)} waypoints")
+    for i in stays:
+        approach = max(j for j in nav if j < i)
+        report.require(items[i]["params"][4:7] == items[approach]["params"][4:7],
+                       f"{path}: the hold at item {i} is not at its view's waypoint")
     for k, (i, w) in enumerate(zip(nav, inner)):
         p, params = w["position"], items[i]["params"]
         lat, lon, _ = ref.geodetic(p)

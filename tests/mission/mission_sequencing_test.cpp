@@ -326,7 +326,9 @@ TEST(MissionSequencing, SpeedCameraModeAndAcceptanceRadiusAreExplicit) {
       if (c == mav::kCmdDoChangeSpeed && !speed) speed = i;
       if (c == mav::kCmdSetCameraMode && !mode) mode = i;
       if (c == mav::kCmdImageStartCapture && !first_capture) first_capture = i;
-      if (c == mav::kCmdNavWaypoint) EXPECT_DOUBLE_EQ(items[i].at("params")[1].get<double>(), 0.5);
+      if (c == mav::kCmdNavWaypoint) {
+        EXPECT_DOUBLE_EQ(items[i].at("params")[1].get<double>(), 0.5);
+      }
     }
     ASSERT_TRUE(speed && mode && first_capture);
     EXPECT_LT(*speed, *first_capture);
