@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "reconplan/airspace/min_distance_airspace.h"
@@ -145,9 +146,20 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   });
 
   // --- engine: samples, heuristic, backend --------------------------------------------------------
-  const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
+  const ParameterSet camera_params = bind_parameters(camera_schema(), section(root, "camera"), "camera");
+  const Camera camera = camera_from_parameters(camera_params);
   std::unique_ptr<EngineSession> session;
   stages.run("engine", [&] {
+    // Views the camera's gimbal cannot point would be flown at its stop: refuse them up front.
+    const ParameterSet engine_params = bind_parameters(engine_schema(), section(root, "engine"), "engine");
+    const EngineOptions engine = engine_options(engine_params);
+    const Gimbal gimbal = gimbal_from_parameters(camera_params);
+    if (engine.min_pitch_deg < gimbal.min_pitch_deg || engine.max_pitch_deg > gimbal.max_pitch_deg) {
+      engine_params.fail(engine.max_pitch_deg > gimbal.max_pitch_deg ? "max_pitch_deg" : "min_pitch_deg",
+                         fmt::format("the pitch range [{}, {}] deg leaves the camera's gimbal range [{}, {}] deg; "
+                                     "narrow it or set camera.min_gimbal_pitch_deg / max_gimbal_pitch_deg",
+                                     engine.min_pitch_deg, engine.max_pitch_deg, gimbal.min_pitch_deg, gimbal.max_pitch_deg));
+    }
     session = make_plan_engine(root, registry, proxy, proxy_opts, camera);
     return session->describe();
   });
@@ -225,7 +237,8 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     stages.skip("trajectory", "it needs a tour");
     stages.skip("missions", "they need a trajectory");
   } else {
-    const FlightOptions flight_options = FlightOptions::from_config(section(root, "flights"));
+    FlightOptions flight_options = FlightOptions::from_config(section(root, "flights"));
+    flight_options.gimbal = gimbal_from_parameters(camera_params);  // the camera's gimbal limits the flights
     const TrajectoryOptions trajectory_options = TrajectoryOptions::from_config(section(root, "trajectory"));
     const Vec3d home = resolve_home(flight_options, airspace.get());
     TourResult tour;
