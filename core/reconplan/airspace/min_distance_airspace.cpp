@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
 
 #include "reconplan/util/error.h"
 
@@ -29,6 +30,7 @@ void MinDistanceAirspaceOptions::check() const {
   }
   if (!finite_nonneg(bounds_margin_m)) fail("bounds_margin_m", "must be a finite value >= 0");
   if (!std::isfinite(ground_cell_m) || ground_cell_m <= 0.0) fail("ground_cell_m", "must be > 0");
+  if (!finite_nonneg(ground_window_m)) fail("ground_window_m", "must be a finite value >= 0");
 }
 
 void add_min_distance_airspace_parameters(ParameterSchema& schema) {
@@ -40,6 +42,9 @@ void add_min_distance_airspace_parameters(ParameterSchema& schema) {
       .describe("lowest flight altitude above the ground below");
   schema.real("bounds_margin_m", 10.0).range(0.0, 100000.0).with_unit("m")
       .describe("how far the airspace extends beyond the scene's footprint");
+  schema.real("ground_window_m", 50.0).range(0.0, 100000.0).with_unit("m")
+      .describe("the ground below the drone (floor, ceiling) is the top surface with everything narrower than twice "
+                "this removed (morphological opening); 0: the top surface itself");
 }
 
 ParameterSchema airspace_schema() {
@@ -56,6 +61,7 @@ MinDistanceAirspaceOptions min_distance_airspace_options(const ParameterSet& par
   o.ceiling_above_ground_m = params.get_real("ceiling_above_ground_m");
   o.floor_above_ground_m = params.get_real("floor_above_ground_m");
   o.bounds_margin_m = params.get_real("bounds_margin_m");
+  o.ground_window_m = params.get_real("ground_window_m");
   if (o.ceiling_above_ground_m <= o.floor_above_ground_m) {
     params.fail("ceiling_above_ground_m",
                 "ceiling_above_ground_m (" + std::to_string(o.ceiling_above_ground_m) +
@@ -64,89 +70,82 @@ MinDistanceAirspaceOptions min_distance_airspace_options(const ParameterSet& par
   return o;
 }
 
-MinDistanceAirspace::MinDistanceAirspace(const TriangleMesh& proxy, const MinDistanceAirspaceOptions& options)
+MinDistanceAirspace::MinDistanceAirspace(const TriangleMesh& obstacles, const MinDistanceAirspaceOptions& options,
+                                         GroundGrid ground)
     : options_(options) {
   options_.check();
-  if (proxy.empty()) throw InputError("airspace: the proxy mesh has no triangles");
-  bvh_ = std::make_unique<TriangleBvh>(proxy);
-  triangle_normals_.resize(proxy.num_triangles());
-  for (std::size_t t = 0; t < proxy.num_triangles(); ++t) triangle_normals_[t] = triangle_normal(proxy, t);
-  build_ground_grid(proxy);
-}
-
-void MinDistanceAirspace::build_ground_grid(const TriangleMesh& proxy) {
-  const Box3f box = bounding_box(proxy);
+  if (obstacles.empty()) throw InputError("airspace: the obstacle mesh has no triangles");
+  bvh_ = std::make_unique<TriangleBvh>(obstacles);
+  triangle_normals_.resize(obstacles.num_triangles());
+  for (std::size_t t = 0; t < obstacles.num_triangles(); ++t) triangle_normals_[t] = triangle_normal(obstacles, t);
+  const Box3f box = bounding_box(obstacles);
   const double m = options_.bounds_margin_m;
-  const Vec2d lo(box.min().x() - m, box.min().y() - m);
-  const Vec2d hi(box.max().x() + m, box.max().y() + m);
-  grid_cell_ = options_.ground_cell_m;
-  // Keep the grid small for huge scenes: at most ~512 nodes per side.
-  grid_cell_ = std::max(grid_cell_, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 511.0);
-  grid_origin_ = lo;
-  grid_nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / grid_cell_)) + 1;
-  grid_ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / grid_cell_)) + 1;
-  const double inf = std::numeric_limits<double>::infinity();
-  ground_.assign(static_cast<std::size_t>(grid_nx_) * grid_ny_, inf);
-
-  // A node's ground is the lowest vertex of any triangle whose footprint comes within one cell of
-  // it. Buildings stand on the ground, so the lowest surface is the ground (a lower estimate on
-  // sloped terrain with large triangles, which only makes the floor more permissive; the surface
-  // distance still applies everywhere).
-  for (const Vec3i& tri : proxy.triangles) {
-    const Vec3f& a = proxy.vertices[tri[0]];
-    const Vec3f& b = proxy.vertices[tri[1]];
-    const Vec3f& c = proxy.vertices[tri[2]];
-    const double zmin = std::min({a.z(), b.z(), c.z()});
-    const double xmin = std::min({a.x(), b.x(), c.x()}) - grid_cell_, xmax = std::max({a.x(), b.x(), c.x()}) + grid_cell_;
-    const double ymin = std::min({a.y(), b.y(), c.y()}) - grid_cell_, ymax = std::max({a.y(), b.y(), c.y()}) + grid_cell_;
-    const int i0 = std::max(0, static_cast<int>(std::ceil((xmin - lo.x()) / grid_cell_)));
-    const int i1 = std::min(grid_nx_ - 1, static_cast<int>(std::floor((xmax - lo.x()) / grid_cell_)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil((ymin - lo.y()) / grid_cell_)));
-    const int j1 = std::min(grid_ny_ - 1, static_cast<int>(std::floor((ymax - lo.y()) / grid_cell_)));
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        double& g = ground_[static_cast<std::size_t>(j) * grid_nx_ + i];
-        g = std::min(g, zmin);
-      }
-    }
+  const Vec2d lo(box.min().x() - m, box.min().y() - m), hi(box.max().x() + m, box.max().y() + m);
+  if (ground.empty()) {
+    ground_ = ground_by_opening(top_surface_grid(obstacles), options_.ground_window_m);
+  } else {
+    for (float h : ground.heights)
+      if (!std::isfinite(h)) throw InputError("airspace: the ground model has a non-finite height");
+    ground_ = std::move(ground);
   }
-  const double fallback = box.min().z();  // nodes far from any triangle (the margin)
-  double gmin = inf, gmax = -inf;
-  for (double& g : ground_) {
-    if (!std::isfinite(g)) g = fallback;
-    gmin = std::min(gmin, g);
-    gmax = std::max(gmax, g);
-  }
-  double lx = 0.0, ly = 0.0;
-  for (int j = 0; j < grid_ny_; ++j) {
-    for (int i = 0; i < grid_nx_; ++i) {
-      const double g = ground_[static_cast<std::size_t>(j) * grid_nx_ + i];
-      if (i + 1 < grid_nx_) lx = std::max(lx, std::abs(ground_[static_cast<std::size_t>(j) * grid_nx_ + i + 1] - g) / grid_cell_);
-      if (j + 1 < grid_ny_) ly = std::max(ly, std::abs(ground_[static_cast<std::size_t>(j + 1) * grid_nx_ + i] - g) / grid_cell_);
-    }
-  }
-  slope_factor_ = 1.0 / std::sqrt(1.0 + lx * lx + ly * ly);
+  slopes_ = ground_slopes(ground_);
+  const auto [gmin, gmax] = ground_.range();
   bounds_ = Box3d(Vec3d(lo.x(), lo.y(), gmin + options_.floor_above_ground_m),
                   Vec3d(hi.x(), hi.y(), gmax + options_.ceiling_above_ground_m));
 }
 
-double MinDistanceAirspace::ground_height(const Vec2d& xy) const {
-  const double fx = std::clamp((xy.x() - grid_origin_.x()) / grid_cell_, 0.0, static_cast<double>(grid_nx_ - 1));
-  const double fy = std::clamp((xy.y() - grid_origin_.y()) / grid_cell_, 0.0, static_cast<double>(grid_ny_ - 1));
-  const int i = std::min(static_cast<int>(fx), std::max(grid_nx_ - 2, 0));
-  const int j = std::min(static_cast<int>(fy), std::max(grid_ny_ - 2, 0));
-  const int i1 = std::min(i + 1, grid_nx_ - 1), j1 = std::min(j + 1, grid_ny_ - 1);
-  const double u = fx - i, v = fy - j;
-  auto at = [&](int a, int b) { return ground_[static_cast<std::size_t>(b) * grid_nx_ + a]; };
-  return (1 - u) * (1 - v) * at(i, j) + u * (1 - v) * at(i1, j) + (1 - u) * v * at(i, j1) + u * v * at(i1, j1);
+GroundGrid MinDistanceAirspace::top_surface_grid(const TriangleMesh& obstacles) const {
+  const Box3f box = bounding_box(obstacles);
+  const double m = options_.bounds_margin_m;
+  const Vec2d lo(box.min().x() - m, box.min().y() - m), hi(box.max().x() + m, box.max().y() + m);
+  GroundGrid grid;
+  // At most 1024 nodes per side: the ground is smooth at that scale (buildings are removed).
+  grid.spacing = std::max(options_.ground_cell_m, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 1023.0);
+  grid.origin = lo;
+  grid.nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / grid.spacing)) + 1;
+  grid.ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / grid.spacing)) + 1;
+  grid.heights.assign(static_cast<std::size_t>(grid.nx) * grid.ny, std::numeric_limits<float>::quiet_NaN());
+  const double top = box.max().z() + 1.0;
+  tbb::parallel_for(0, grid.ny, [&](int j) {
+    for (int i = 0; i < grid.nx; ++i) {
+      // Nodes in the margin look at the border of the obstacles: the terrain continues there.
+      const Vec3d from(std::clamp(lo.x() + i * grid.spacing, double(box.min().x()), double(box.max().x())),
+                       std::clamp(lo.y() + j * grid.spacing, double(box.min().y()), double(box.max().y())), top);
+      if (const auto hit = bvh_->intersect(from, Vec3d(0.0, 0.0, -1.0)))
+        grid.at(i, j) = static_cast<float>(top - hit->t);
+    }
+  });
+  // Nodes over nothing (gaps in a mesh without ground) take the lowest surface: the floor there is
+  // the scene's lowest ground, the surface distance still applies.
+  for (float& h : grid.heights)
+    if (!std::isfinite(h)) h = box.min().z();
+  grid.source = "top surface of the obstacles";
+  return grid;
+}
+
+double MinDistanceAirspace::ground_height(const Vec2d& xy) const { return ground_.height_at(xy); }
+
+double MinDistanceAirspace::ground_distance(const Vec2d& xy, double gap) const {
+  if (gap <= 0.0) return gap;
+  const double global = gap / std::sqrt(1.0 + slopes_.global * slopes_.global);
+  // A ball of radius ≤ spacing around a point of cell (i, j) stays inside the cell's 3×3 block,
+  // whose steepest slope bounds the ground's there (outside the grid the ground is the clamped
+  // border, no steeper).
+  const int cx = std::max(ground_.nx - 1, 1), cy = std::max(ground_.ny - 1, 1);
+  const int i = std::clamp(static_cast<int>(std::floor((xy.x() - ground_.origin.x()) / ground_.spacing)), 0, cx - 1);
+  const int j = std::clamp(static_cast<int>(std::floor((xy.y() - ground_.origin.y()) / ground_.spacing)), 0, cy - 1);
+  const double local_slope = slopes_.neighbourhood[static_cast<std::size_t>(j) * cx + i];
+  const double local = std::min(ground_.spacing, gap / std::sqrt(1.0 + local_slope * local_slope));
+  return std::max(global, local);
 }
 
 double MinDistanceAirspace::plane_clearance(const Vec3d& p) const {
-  const double g = ground_height(p.head<2>());
+  const Vec2d xy = p.head<2>();
+  const double g = ground_height(xy);
   double c = std::min({p.x() - bounds_.min().x(), bounds_.max().x() - p.x(), p.y() - bounds_.min().y(),
                        bounds_.max().y() - p.y()});
-  c = std::min(c, (p.z() - (g + options_.floor_above_ground_m)) * slope_factor_);
-  c = std::min(c, (g + options_.ceiling_above_ground_m - p.z()) * slope_factor_);
+  c = std::min(c, ground_distance(xy, p.z() - (g + options_.floor_above_ground_m)));
+  c = std::min(c, ground_distance(xy, g + options_.ceiling_above_ground_m - p.z()));
   return c;
 }
 
@@ -178,8 +177,8 @@ bool MinDistanceAirspace::is_safe(const Vec3d& p) const { return clearance(p) > 
 std::string MinDistanceAirspace::description() const {
   std::ostringstream s;
   s << "min_distance: >= " << options_.min_distance_m << " m from the proxy, "
-    << options_.floor_above_ground_m << "-" << options_.ceiling_above_ground_m << " m above ground, margin "
-    << options_.bounds_margin_m << " m";
+    << options_.floor_above_ground_m << "-" << options_.ceiling_above_ground_m << " m above the ground below ("
+    << ground_.source << "), margin " << options_.bounds_margin_m << " m";
   return s.str();
 }
 
@@ -191,8 +190,10 @@ nlohmann::json MinDistanceAirspace::statistics() const {
           {"bounds_margin_m", options_.bounds_margin_m},
           {"bounds_min", {bounds_.min().x(), bounds_.min().y(), bounds_.min().z()}},
           {"bounds_max", {bounds_.max().x(), bounds_.max().y(), bounds_.max().z()}},
-          {"ground_grid", {grid_nx_, grid_ny_, grid_cell_}},
-          {"proxy_triangles", bvh_->num_triangles()}};
+          {"ground", {{"source", ground_.source}, {"nodes", {ground_.nx, ground_.ny}}, {"spacing_m", ground_.spacing},
+                      {"min", ground_.range().first}, {"max", ground_.range().second},
+                      {"steepest_slope", slopes_.global}}},
+          {"obstacle_triangles", bvh_->num_triangles()}};
 }
 
 }  // namespace reconplan

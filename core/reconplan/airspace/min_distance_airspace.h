@@ -1,11 +1,19 @@
 #pragma once
 // The first airspace model (issue 6): a drone may be wherever it is
-//   - at least `min_distance_m` from every surface of the proxy and not inside a closed solid,
-//   - between a floor and a ceiling given as heights above the ground below it,
+//   - at least `min_distance_m` from every surface of the obstacle mesh and not inside a closed
+//     solid,
+//   - between a floor and a ceiling given as heights above the ground below it (a GroundGrid,
+//     ground_model.h: the terrain, not the lowest point of the scene; issue 16),
 //   - inside the scene's footprint grown by `bounds_margin_m`.
-// clearance() is the minimum of (surface distance − min distance) and the distances to the floor,
-// ceiling and bound planes: a lower bound on the distance to the unsafe region, so the sphere
-// tracing of Airspace::is_segment_safe is exact.
+// clearance() is the minimum of (surface distance − min distance) and lower bounds on the
+// distances to the floor, ceiling and bound surfaces: a lower bound on the distance to the unsafe
+// region, so the sphere tracing of Airspace::is_segment_safe is exact. The floor and ceiling
+// distances divide the vertical gap by sqrt(1 + L²) with L the steepest ground slope near the
+// point (within one grid spacing) or overall, whichever gives more: a steep terrace wall far away
+// does not slow down the segment tests elsewhere.
+//
+// The obstacle mesh is what clearance is guaranteed against: for the proxy builder's inputs the
+// unfiltered data (every CityJSON object, the raw DSM / cloud maxima; see proxy_builder.h).
 //
 // Config section `airspace` (configs/default.yaml):
 //
@@ -16,11 +24,13 @@
 // | ceiling_above_ground_m | real | 120            | highest flight altitude above ground         |
 // | floor_above_ground_m   | real | 2.5            | lowest flight altitude above ground          |
 // | bounds_margin_m        | real | 10             | airspace extends this far beyond the footprint|
+// | ground_window_m        | real | 50             | ground: opening of the top surface, window of this half-width; 0: the top surface |
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "reconplan/airspace/airspace.h"
+#include "reconplan/airspace/ground_model.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/geometry/mesh.h"
 #include "reconplan/geometry/triangle_bvh.h"
@@ -32,7 +42,8 @@ struct MinDistanceAirspaceOptions {
   double ceiling_above_ground_m = 120;  ///< highest altitude above the ground below
   double floor_above_ground_m = 2.5;    ///< lowest altitude above the ground below
   double bounds_margin_m = 10;          ///< growth of the proxy footprint
-  double ground_cell_m = 5;             ///< resolution of the ground height grid
+  double ground_cell_m = 5;             ///< resolution of the ground height grid (estimated ground)
+  double ground_window_m = 50;          ///< half-width of the opening window of the estimated ground
 
   /// Throws ConfigError naming the bad field (negative distances, floor ≥ ceiling, ...).
   void check() const;
@@ -50,8 +61,11 @@ MinDistanceAirspaceOptions min_distance_airspace_options(const ParameterSet& par
 
 class MinDistanceAirspace final : public Airspace {
  public:
-  /// The proxy must not be empty (InputError otherwise); the airspace keeps its own BVH.
-  MinDistanceAirspace(const TriangleMesh& proxy, const MinDistanceAirspaceOptions& options);
+  /// `obstacles` must not be empty (InputError otherwise); the airspace keeps its own BVH.
+  /// `ground`: the ground below the drone; empty: estimated from the obstacles (the opening of
+  /// their top surface, sampled by vertical rays every ground_cell_m, at most 1024 per side).
+  MinDistanceAirspace(const TriangleMesh& obstacles, const MinDistanceAirspaceOptions& options,
+                      GroundGrid ground = {});
 
   bool is_safe(const Vec3d& p) const override;
   double clearance(const Vec3d& p) const override;
@@ -61,27 +75,26 @@ class MinDistanceAirspace final : public Airspace {
   nlohmann::json statistics() const override;
 
   const MinDistanceAirspaceOptions& options() const { return options_; }
+  const GroundGrid& ground() const { return ground_; }
   /// True if p lies inside a closed solid of the proxy (first hit upwards is a back face).
   bool is_inside_solid(const Vec3d& p) const;
 
  private:
-  void build_ground_grid(const TriangleMesh& proxy);
-  /// Distance from p to the floor, ceiling and bound planes (≤ 0 outside), a lower bound on the
-  /// distance to the unsafe region they define.
+  /// The top surface of the obstacles at grid nodes over their footprint grown by the margin.
+  GroundGrid top_surface_grid(const TriangleMesh& obstacles) const;
+  /// Distance from p to the floor, ceiling and bound surfaces (≤ 0 outside), a lower bound on
+  /// the distance to the unsafe region they define.
   double plane_clearance(const Vec3d& p) const;
+  /// Lower bound on the Euclidean distance to the surface ground + offset from a point `gap`
+  /// metres above it (vertically) at xy.
+  double ground_distance(const Vec2d& xy, double gap) const;
 
   MinDistanceAirspaceOptions options_;
   std::unique_ptr<TriangleBvh> bvh_;
   std::vector<Vec3f> triangle_normals_;  ///< by original triangle id (inside test)
   Box3d bounds_;
-  // Ground height on a regular grid of nodes (bilinear in between).
-  Vec2d grid_origin_ = Vec2d::Zero();
-  double grid_cell_ = 1.0;
-  int grid_nx_ = 1, grid_ny_ = 1;
-  std::vector<double> ground_;  ///< grid_nx_ · grid_ny_ node heights, row-major in y
-  /// 1/sqrt(1 + L²) for the steepest slope L of the ground grid: turns vertical height above the
-  /// floor into a lower bound on the Euclidean distance to it.
-  double slope_factor_ = 1.0;
+  GroundGrid ground_;
+  GroundSlopes slopes_;
 };
 
 }  // namespace reconplan

@@ -133,10 +133,27 @@ void place_samples(const TriangleGeometry& g, std::uint64_t n, TriangleRng& rng,
 
 // Beyond this the sample arrays alone need tens of GB: certainly a wrong density or unit.
 constexpr std::uint64_t kMaxSamples = 400'000'000;
+// Bytes per sample of the sample arrays (32) and a backend's per-sample state, the estimate the
+// guard reports.
+constexpr double kBytesPerSample = 32.0 + 64.0;
 
 }  // namespace
 
-SampleSet sample_surface(const TriangleMesh& mesh, double density_per_m2, std::uint64_t seed) {
+namespace {
+
+/// False if the selection leaves the whole triangle out (not a target, or its box misses the area).
+bool triangle_selected(const TriangleMesh& mesh, std::size_t i, const SampleSelection& selection) {
+  if (selection.triangles && (i >= selection.triangles->size() || (*selection.triangles)[i] == 0)) return false;
+  if (selection.area_bounds.isEmpty()) return true;
+  Eigen::AlignedBox2d box;
+  for (int k = 0; k < 3; ++k) box.extend(mesh.vertices[mesh.triangles[i][k]].head<2>().cast<double>());
+  return box.intersects(selection.area_bounds);
+}
+
+}  // namespace
+
+SampleSet sample_surface(const TriangleMesh& mesh, double density_per_m2, std::uint64_t seed,
+                         const SampleSelection& selection) {
   if (!(std::isfinite(density_per_m2) && density_per_m2 > 0.0)) {
     std::ostringstream s;
     s << "sample density must be a positive finite number of samples per m² (got "
@@ -160,7 +177,9 @@ SampleSet sample_surface(const TriangleMesh& mesh, double density_per_m2, std::u
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         TriangleRng rng(seed, i);
-                        counts[i] = sample_count(triangle_geometry(mesh, i).area * density_per_m2, rng);
+                        counts[i] = triangle_selected(mesh, i, selection)
+                                        ? sample_count(triangle_geometry(mesh, i).area * density_per_m2, rng)
+                                        : 0;
                       }
                     });
 
@@ -168,9 +187,16 @@ SampleSet sample_surface(const TriangleMesh& mesh, double density_per_m2, std::u
   for (std::size_t i = 0; i < num_triangles; ++i) offsets[i + 1] = offsets[i] + counts[i];
   const std::uint64_t total = offsets.back();
   if (total > kMaxSamples) {
+    double area = 0.0;
+    for (std::size_t i = 0; i < num_triangles; ++i)
+      if (counts[i] > 0) area += triangle_area(mesh, i);
     std::ostringstream s;
-    s << "sampling " << surface_area(mesh) << " m² at " << density_per_m2 << " samples/m² gives "
-      << total << " samples (limit " << kMaxSamples << "); lower the sample density";
+    s.precision(3);
+    s << "sampling.density_per_m2: " << area / 1e6 << " km² to sample at " << density_per_m2 << " samples/m² gives "
+      << static_cast<double>(total) << " samples, about "
+      << static_cast<double>(total) * kBytesPerSample / double(1ull << 30) << " GiB for the samples and their "
+      << "observations (limit " << static_cast<double>(kMaxSamples) << " samples); lower sampling.density_per_m2"
+      << (selection.restricts() ? "" : ", or set an area of interest (proxy.area_of_interest or proxy.target_buffer_m)");
     throw ConfigError(s.str());
   }
 
@@ -197,7 +223,27 @@ SampleSet sample_surface(const TriangleMesh& mesh, double density_per_m2, std::u
                         std::fill_n(&samples.triangles[first], n, static_cast<std::uint32_t>(i));
                       }
                     });
+  if (selection.inside_area)
+    retain_samples(samples, [&](std::size_t k) { return selection.inside_area(samples.positions[k].head<2>().cast<double>()); });
   return samples;
+}
+
+std::size_t retain_samples(SampleSet& samples, const std::function<bool(std::size_t)>& keep) {
+  std::size_t kept = 0;
+  const std::size_t total = samples.size();
+  for (std::size_t k = 0; k < total; ++k) {
+    if (!keep(k)) continue;
+    samples.positions[kept] = samples.positions[k];
+    samples.normals[kept] = samples.normals[k];
+    samples.areas[kept] = samples.areas[k];
+    samples.triangles[kept] = samples.triangles[k];
+    ++kept;
+  }
+  samples.positions.resize(kept);
+  samples.normals.resize(kept);
+  samples.areas.resize(kept);
+  samples.triangles.resize(kept);
+  return total - kept;
 }
 
 }  // namespace reconplan

@@ -138,7 +138,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     if (params.get_string("model") == "height_map") {
       airspace = proxy::build_height_map_airspace(proxy, proxy::height_map_airspace_options(params));
     } else {
-      airspace = std::make_unique<MinDistanceAirspace>(proxy.mesh, min_distance_airspace_options(params));
+      // The unfiltered data and every object (proxy_builder.h), with the input's ground if it has one.
+      airspace = std::make_unique<MinDistanceAirspace>(proxy.obstacle_mesh(), min_distance_airspace_options(params),
+                                                       proxy.ground);
     }
     nlohmann::json result = airspace->statistics();
     result["description"] = airspace->description();
@@ -149,8 +151,12 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
   std::unique_ptr<EngineSession> session;
   stages.run("engine", [&] {
-    const SamplingOptions sampling =
+    SamplingOptions sampling =
         sampling_options(bind_parameters(sampling_schema(), section(root, "sampling"), "sampling"), seed);
+    // Only the targets (proxy.targets) inside the area of interest are sampled; everything occludes.
+    const std::vector<std::uint8_t> targets = planning_targets(proxy, proxy_opts);
+    if (!targets.empty()) sampling.selection.triangles = &targets;
+    restrict_to_area(sampling.selection, proxy.area_of_interest);
     const EngineOptions engine = engine_options(bind_parameters(engine_schema(), section(root, "engine"), "engine"));
     auto heuristic = registry.create_from_config<Heuristic>(section(root, "heuristic"), "heuristic");
     auto backend = select_backend(registry, section(root, "backend"));
@@ -167,7 +173,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   std::vector<ViewPose> views;
   stages.run("initial_views", [&] {
     const ParameterSet params = bind_parameters(initial_views_schema(), section(root, "initial_views"), "initial_views");
-    InitialNetwork network = make_initial_views(params, session->area(), camera, airspace.get());
+    NetworkArea area = session->area();
+    restrict_to_area(area, proxy.area_of_interest);
+    InitialNetwork network = make_initial_views(params, area, camera, airspace.get());
     if (network.views.empty()) {
       throw InputError("the initial network has no view inside the safe airspace (check initial_views.altitude_m "
                        "against airspace.ceiling_above_ground_m and the scene)");

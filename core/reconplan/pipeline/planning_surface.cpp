@@ -41,10 +41,36 @@ TriangleMesh height_map_planning_surface(const TriangleMesh& proxy) {
   return surface;
 }
 
+namespace {
+
+bool is_height_map_proxy(const proxy::ProxyOptions& options) {
+  return options.remesh || options.source == proxy::ProxySource::NadirCapture ||
+         options.source == proxy::ProxySource::PointCloud || options.source == proxy::ProxySource::Dsm;
+}
+
+}  // namespace
+
 TriangleMesh planning_surface(const proxy::Proxy& proxy, const proxy::ProxyOptions& options) {
-  const bool height_map = options.remesh || options.source == proxy::ProxySource::NadirCapture ||
-                          options.source == proxy::ProxySource::PointCloud || options.source == proxy::ProxySource::Dsm;
-  return height_map ? height_map_planning_surface(proxy.mesh) : proxy.mesh;
+  return is_height_map_proxy(options) ? height_map_planning_surface(proxy.mesh) : proxy.mesh;
+}
+
+std::vector<std::uint8_t> planning_targets(const proxy::Proxy& proxy, const proxy::ProxyOptions& options) {
+  // A height-map proxy has no object types; a mesh used as is keeps its triangles' order.
+  return is_height_map_proxy(options) ? std::vector<std::uint8_t>{} : proxy.target_triangles;
+}
+
+void restrict_to_area(SampleSelection& selection, const proxy::AreaOfInterest& area) {
+  if (area.empty()) return;
+  selection.area_bounds = area.bounds();
+  selection.inside_area = [&area](const Vec2d& xy) { return area.contains(xy); };
+}
+
+void restrict_to_area(NetworkArea& network, const proxy::AreaOfInterest& area) {
+  if (area.empty()) return;
+  const Eigen::AlignedBox2d box = area.bounds();
+  network.bounds = Box3d(Vec3d(box.min().x(), box.min().y(), network.bounds.min().z()),
+                         Vec3d(box.max().x(), box.max().y(), network.bounds.max().z()));
+  network.inside = [&area](const Vec2d& xy) { return area.contains(xy); };
 }
 
 }  // namespace reconplan

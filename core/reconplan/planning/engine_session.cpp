@@ -6,6 +6,7 @@
 
 #include "reconplan/engine/engine_config.h"
 #include "reconplan/geometry/samples.h"
+#include "reconplan/geometry/samples_observable.h"
 #include "reconplan/scene/scene_config.h"
 #include "reconplan/util/error.h"
 
@@ -15,6 +16,8 @@ ParameterSchema sampling_schema() {
   ParameterSchema s;
   s.real("density_per_m2", 25.0).range(1e-6, 1e6).with_unit("1/m2").describe("surface samples per m2 of proxy");
   s.integer("seed", 0).min(0).describe("seed of the stratified sampling; 0: the top-level seed");
+  s.boolean("observable_only", true)
+      .describe("leave out samples no camera can see (inside or under other geometry: ground under buildings, shared walls)");
   return s;
 }
 
@@ -23,6 +26,7 @@ SamplingOptions sampling_options(const ParameterSet& p, std::uint64_t fallback_s
   o.density_per_m2 = p.get_real("density_per_m2");
   const auto seed = p.get_int("seed");
   o.seed = seed > 0 ? static_cast<std::uint64_t>(seed) : fallback_seed;
+  o.observable_only = p.get_bool("observable_only");
   return o;
 }
 
@@ -43,6 +47,7 @@ nlohmann::json EngineSession::describe() const {
   j["max_distance_m"] = max_distance_m();
   j["camera"] = camera.name;
   j["setup_seconds"] = setup_seconds;
+  j["excluded_samples"] = excluded;
   return j;
 }
 
@@ -65,7 +70,16 @@ std::unique_ptr<EngineSession> make_engine_session(TriangleMesh proxy, const Cam
   session->proxy = std::move(proxy);
   session->camera = camera;
   session->options = options;
-  session->samples = sample_surface(session->proxy, sampling.density_per_m2, sampling.seed);
+  session->samples = sample_surface(session->proxy, sampling.density_per_m2, sampling.seed, sampling.selection);
+  session->excluded = nlohmann::json::object();
+  if (sampling.observable_only) {
+    const UnobservableSamples hidden = remove_unobservable_samples(session->samples, session->proxy);
+    session->excluded["unobservable"] = hidden.removed;
+    session->excluded["unobservable_area_m2"] = hidden.removed_area_m2;
+    if (hidden.removed > 0)
+      spdlog::info("engine: {} samples ({:.1f} m2) lie inside or under other geometry and were left out",
+                   hidden.removed, hidden.removed_area_m2);
+  }
   if (session->samples.empty()) {
     throw InputError("the proxy (" + std::to_string(session->proxy.num_triangles()) + " triangles, " +
                      std::to_string(surface_area(session->proxy)) + " m2) received no samples at " +

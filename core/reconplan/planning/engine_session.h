@@ -10,6 +10,7 @@
 // |----------------|------|---------|----------------------------------------------------------|
 // | density_per_m2 | real | 25      | surface samples per m² of proxy (§4.3)                     |
 // | seed           | int  | 0       | seed of the stratified sampling; 0: the top-level `seed`   |
+// | observable_only| bool | true    | leave out samples no camera can see (samples_observable.h) |
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -20,6 +21,7 @@
 #include "reconplan/config/parameters.h"
 #include "reconplan/engine/backend.h"
 #include "reconplan/engine/heuristic.h"
+#include "reconplan/geometry/samples.h"
 #include "reconplan/plugin/plugin_registry.h"
 #include "reconplan/planning/initial_views.h"
 
@@ -28,6 +30,8 @@ namespace reconplan {
 struct SamplingOptions {
   double density_per_m2 = 25.0;
   std::uint64_t seed = 1;
+  bool observable_only = true;  ///< leave out samples inside or under other geometry
+  SampleSelection selection;    ///< target triangles and area of interest (the planner sets them)
 };
 ParameterSchema sampling_schema();
 /// `fallback_seed` is used when the section's seed is 0.
@@ -42,6 +46,7 @@ struct EngineSession {
   std::shared_ptr<Backend> backend;       ///< set up, no views yet
   std::string heuristic_name, backend_name;
   double setup_seconds = 0.0;             ///< sampling + backend setup
+  nlohmann::json excluded;                ///< samples left out: unobservable (count, m²)
 
   double max_distance_m() const { return heuristic->max_distance_m(); }
   /// The proxy's footprint with its lowest point as the ground (for initial networks).

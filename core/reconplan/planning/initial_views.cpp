@@ -24,6 +24,12 @@ void check_altitude(double altitude_m) {
   }
 }
 
+/// The height the network's altitude is measured from at (x, y): the ground below the drone where
+/// there is an airspace (the terrain, issue 16), else the footprint's lowest point.
+double ground_below(const NetworkArea& area, const Airspace* airspace, double x, double y) {
+  return airspace ? airspace->ground_height(Vec2d(x, y)) : area.bounds.min().z();
+}
+
 ViewPose make_view(double x, double y, double z, double yaw, double pitch) {
   ViewPose v;
   v.position = Vec3d(x, y, z);
@@ -130,19 +136,27 @@ InitialNetwork nadir_grid(const NetworkArea& area, const Camera& camera, const N
   const Vec3d lo = area.bounds.min(), hi = area.bounds.max();
   const auto nx = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / dx)) + 1;
   const auto ny = static_cast<std::size_t>(std::ceil((hi.y() - lo.y()) / dy)) + 1;
-  if (nx * ny > 1000000) {
-    throw ConfigError("initial_views: the nadir grid would have " + std::to_string(nx * ny) +
-                      " views; raise altitude_m / target_gsd_m or lower the overlaps");
-  }
+  // Views are counted after the area of interest has been applied: a grid over scattered
+  // buildings is large, what is kept of it small.
+  constexpr std::size_t kMaxViews = 1000000;
+  const auto too_many = [&](std::size_t n) {
+    return ConfigError("initial_views: the nadir grid would have " + std::to_string(n) +
+                       " views; raise altitude_m / target_gsd_m, lower the overlaps" +
+                       (area.inside ? "" : " or set an area of interest (proxy.area_of_interest, proxy.target_buffer_m)"));
+  };
+  if (nx * ny > (area.inside ? 400 * kMaxViews : kMaxViews)) throw too_many(nx * ny);
   const double x0 = 0.5 * (lo.x() + hi.x()) - 0.5 * dx * (nx - 1), y0 = 0.5 * (lo.y() + hi.y()) - 0.5 * dy * (ny - 1);
   std::vector<ViewPose> views;
   for (std::size_t i = 0; i < nx; ++i) {
     // Serpentine flight lines: north on even columns, south on odd ones (the order of a survey).
     for (std::size_t jj = 0; jj < ny; ++jj) {
       const std::size_t j = i % 2 == 0 ? jj : ny - 1 - jj;
-      views.push_back(make_view(x0 + dx * i, y0 + dy * j, lo.z() + altitude, 0.0, -90.0));
+      const double x = x0 + dx * i, y = y0 + dy * j;
+      if (area.inside && !area.inside(Vec2d(x, y))) continue;
+      views.push_back(make_view(x, y, ground_below(area, airspace, x, y) + altitude, 0.0, -90.0));
     }
   }
+  if (views.size() > kMaxViews) throw too_many(views.size());
   return finish(std::move(views), airspace, "nadir grid");
 }
 
@@ -151,7 +165,6 @@ InitialNetwork oblique_grid(const NetworkArea& area, std::size_t count, double a
   check_altitude(altitude_m);
   if (count < 5) throw ConfigError("initial_views.count = " + std::to_string(count) + ": an oblique grid needs at least 5 views");
   const Vec3d lo = area.bounds.min(), hi = area.bounds.max();
-  const double z = lo.z() + altitude_m;
   // A camera at 45° looks at the ground `altitude_m` ahead: shift its grid back by that much.
   struct Group { double yaw, pitch, shift_x, shift_y; };
   const Group groups[5] = {{0, -90, 0, 0},
@@ -164,7 +177,9 @@ InitialNetwork oblique_grid(const NetworkArea& area, std::size_t count, double a
     const std::size_t n = count / 5 + (g < count % 5 ? 1 : 0);
     const Vec2d shift(groups[g].shift_x, groups[g].shift_y);
     for (const Vec2d& p : grid_points(Vec2d(lo.x(), lo.y()) + shift, Vec2d(hi.x(), hi.y()) + shift, n)) {
-      views.push_back(make_view(p.x(), p.y(), z, groups[g].yaw, groups[g].pitch));
+      if (area.inside && !area.inside(p - shift)) continue;  // where the view looks
+      views.push_back(make_view(p.x(), p.y(), ground_below(area, airspace, p.x(), p.y()) + altitude_m, groups[g].yaw,
+                                groups[g].pitch));
     }
   }
   return finish(std::move(views), airspace, "oblique grid");
@@ -177,7 +192,8 @@ InitialNetwork uniform_nadir(const NetworkArea& area, std::size_t count, double 
   const Vec3d lo = area.bounds.min(), hi = area.bounds.max();
   std::vector<ViewPose> views;
   for (const Vec2d& p : grid_points(Vec2d(lo.x(), lo.y()), Vec2d(hi.x(), hi.y()), count)) {
-    views.push_back(make_view(p.x(), p.y(), lo.z() + altitude_m, 0.0, -90.0));
+    if (area.inside && !area.inside(p)) continue;
+    views.push_back(make_view(p.x(), p.y(), ground_below(area, airspace, p.x(), p.y()) + altitude_m, 0.0, -90.0));
   }
   return finish(std::move(views), airspace, "uniform views");
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Initial camera networks (paper §4.2, §5 and Fig. 11):
 //   - nadir grid: flight lines along north over the scene's footprint at an altitude above the
-//     proxy's ground, spaced by the image footprint and the forward/side overlaps (80/80 default);
+//     ground below each view (the airspace's ground model; without an airspace the footprint's
+//     lowest point), spaced by the image footprint and the forward/side overlaps (80/80 default);
 //   - oblique grid for N views: 20 % nadir and 20 % pitched 45° towards each of north, east, south
 //     and west (each group a uniform grid, the oblique ones shifted back so that they look at the
 //     scene);
@@ -10,6 +11,7 @@
 // shifted sideways by growing rings); views that cannot be made safe are dropped with a warning
 // and counted.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "reconplan/airspace/airspace.h"
@@ -20,6 +22,8 @@ namespace reconplan {
 
 struct NetworkArea {
   Box3d bounds;             ///< x, y: the footprint to cover; z.min: the ground height
+  /// The area of interest: only views looking at a point inside it are kept; empty: all.
+  std::function<bool(const Vec2d&)> inside;
 };
 
 struct NadirGridOptions {

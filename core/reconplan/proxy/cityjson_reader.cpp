@@ -1,6 +1,7 @@
 #include "reconplan/proxy/cityjson_reader.h"
 
 #include <algorithm>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -16,13 +17,6 @@ namespace reconplan::proxy {
 namespace {
 
 using nlohmann::json;
-
-bool is_construction(const std::string& type) {
-  static const std::set<std::string> kTypes = {
-      "Building", "BuildingPart", "BuildingInstallation", "BuildingConstructiveElement", "Bridge",
-      "BridgePart", "BridgeInstallation", "BridgeConstructiveElement", "OtherConstruction"};
-  return kTypes.count(type) > 0;
-}
 
 std::string lod_text(const json& geometry) {
   const auto it = geometry.find("lod");
@@ -44,6 +38,12 @@ double lod_value(const std::string& lod) {
   }
 }
 
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 class Reader {
  public:
   Reader(const std::filesystem::path& path, const CityJsonOptions& options) : path_(path), options_(options) {}
@@ -58,11 +58,20 @@ class Reader {
     const auto objects = doc.find("CityObjects");
     if (objects == doc.end() || !objects->is_object()) fail("no 'CityObjects'");
     select_geometries(*objects);
-    for (const auto& [geometry, id] : selected_) triangulate_geometry(*geometry, id);
+    for (const Selected& s : selected_) {
+      const std::size_t before = triangles_.size();
+      triangulate_geometry(*s.geometry, *s.id);
+      triangle_types_.resize(triangles_.size(), s.type);
+      record_base(before);
+    }
     if (triangles_.empty()) fail("the buildings have no usable surfaces (all polygons degenerate)");
     if (model_.skipped_surfaces)
       spdlog::warn("{}: skipped {} degenerate or untriangulable polygons", path_.string(), model_.skipped_surfaces);
     build_mesh();
+    if (std::find(model_.target_triangles.begin(), model_.target_triangles.end(), 1) == model_.target_triangles.end())
+      fail("the objects of the target types (proxy.targets = " + join(options_.targets) +
+           ") have no usable surfaces (all polygons degenerate)");
+    log_types();
     return std::move(model_);
   }
 
@@ -120,29 +129,50 @@ class Reader {
     }
   }
 
+  bool is_target(std::size_t type) const { return is_target_type(type_names_[type], options_.targets); }
+
+  std::size_t type_index(const std::string& type) {
+    const auto it = std::find(type_names_.begin(), type_names_.end(), type);
+    if (it != type_names_.end()) return static_cast<std::size_t>(it - type_names_.begin());
+    type_names_.push_back(type);
+    return type_names_.size() - 1;
+  }
+
+  /// Every object with geometry is selected (all are obstacles); of each its chosen LoD.
   void select_geometries(const json& objects) {
     std::set<std::string> lods;
-    std::size_t constructions = 0;
+    std::map<std::string, std::size_t> types_present;
+    std::size_t targets = 0;
     for (const auto& [id, object] : objects.items()) {
-      if (!is_construction(object.value("type", std::string()))) continue;
-      ++constructions;
+      const std::string type = object.value("type", std::string());
+      ++types_present[type];
+      const bool target = is_target_type(type, options_.targets);
+      targets += target;
       const auto geometries = object.find("geometry");
       if (geometries == object.end() || !geometries->is_array()) continue;
       const json* chosen = nullptr;
       for (const json& g : *geometries) {
         const std::string lod = lod_text(g);
-        if (!lod.empty()) lods.insert(lod);
-        if (!options_.lod.empty()) {
+        if (!lod.empty() && target) lods.insert(lod);
+        if (!options_.lod.empty() && target) {
           if (lod == options_.lod && !chosen) chosen = &g;
         } else if (!chosen || lod_value(lod) > lod_value(lod_text(*chosen))) {
+          // Obstacles that are not targets take their highest LoD whatever proxy.lod asks.
           chosen = &g;
         }
       }
-      if (chosen) selected_.emplace_back(chosen, id);
+      if (chosen) selected_.push_back({chosen, &id, type_index(type)});
     }
     model_.lods_available.assign(lods.begin(), lods.end());
-    if (constructions == 0) fail("the model has no buildings (no city object of type Building, BuildingPart, Bridge, ...)");
-    if (selected_.empty()) {
+    if (targets == 0) {
+      std::string present;
+      for (const auto& [type, n] : types_present) present += (present.empty() ? "" : ", ") + type + " " + std::to_string(n);
+      fail("the model has no buildings (no city object of a type in proxy.targets = " + join(options_.targets) +
+           "; present: " + (present.empty() ? "none" : present) + "); set proxy.targets to the types to survey");
+    }
+    const bool any_target =
+        std::any_of(selected_.begin(), selected_.end(), [&](const Selected& s) { return is_target(s.type); });
+    if (!any_target) {
       std::string available;
       for (const auto& l : model_.lods_available) available += (available.empty() ? "" : ", ") + l;
       if (!options_.lod.empty())
@@ -151,8 +181,31 @@ class Reader {
       fail("the buildings have no geometry");
     }
     std::set<std::string> used;
-    for (const auto& s : selected_) used.insert(s.second);
+    for (const auto& s : selected_)
+      if (is_target(s.type)) used.insert(*s.id);
     model_.buildings = used.size();
+    for (const auto& s : selected_) ++model_.objects_by_type[type_names_[s.type]];
+    model_.has_terrain = model_.objects_by_type.count("TINRelief") > 0;
+  }
+
+  /// The lowest vertex of the object's triangles from `first` on, at its footprint's centre: where
+  /// the object stands on the ground (terrain itself is the ground, not a base).
+  void record_base(std::size_t first) {
+    if (first == triangles_.size() || type_names_[triangle_types_[first]] == "TINRelief") return;
+    Vec3d lo = Vec3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (std::size_t t = first; t < triangles_.size(); ++t)
+      for (int k : triangles_[t]) {
+        lo = lo.cwiseMin(vertices_[k]);
+        hi = hi.cwiseMax(vertices_[k]);
+      }
+    bases_.push_back({0.5 * (lo + hi).head<2>(), lo.z()});
+    if (is_target(triangle_types_[first])) footprints_.emplace_back(lo.head<2>(), hi.head<2>());
+  }
+
+  void log_types() const {
+    for (const auto& [type, n] : model_.objects_by_type)
+      spdlog::info("{}: {} {} object(s), {} triangles{}", path_.string(), n, type, model_.triangles_by_type.at(type),
+                   is_target_type(type, options_.targets) ? " (sampled)" : " (obstacle only)");
   }
 
   void triangulate_geometry(const json& geometry, const std::string& id) {
@@ -251,14 +304,24 @@ class Reader {
     model_.georeference.origin = local_origin_for(lo, hi);
     model_.ground_z = lo.z();
     TriangleMesh& mesh = model_.mesh;
-    for (const auto& t : triangles_) {
+    for (const Eigen::AlignedBox2d& f : footprints_)
+      model_.target_footprints.emplace_back(f.min() - model_.georeference.origin.head<2>(),
+                                            f.max() - model_.georeference.origin.head<2>());
+    for (const GroundPoint& b : bases_)
+      model_.object_bases.push_back({b.xy - model_.georeference.origin.head<2>(), b.z - model_.georeference.origin.z()});
+    for (std::size_t i = 0; i < triangles_.size(); ++i) {
+      const auto& t = triangles_[i];
       Vec3i tri;
       for (int c = 0; c < 3; ++c) {
         auto [it, inserted] = remap.try_emplace(t[c], static_cast<int>(mesh.vertices.size()));
         if (inserted) mesh.vertices.push_back((vertices_[t[c]] - model_.georeference.origin).cast<float>());
         tri[c] = it->second;
       }
-      if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) mesh.triangles.push_back(tri);
+      if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) {
+        mesh.triangles.push_back(tri);
+        model_.target_triangles.push_back(is_target(triangle_types_[i]) ? 1 : 0);
+        ++model_.triangles_by_type[type_names_[triangle_types_[i]]];
+      }
     }
     if (options_.ground_plane) {
       const double m = options_.ground_margin_m;
@@ -270,6 +333,10 @@ class Reader {
                                    static_cast<float>(lo.z() - o.z()));
       mesh.triangles.emplace_back(base, base + 1, base + 2);
       mesh.triangles.emplace_back(base, base + 2, base + 3);
+      const std::uint8_t target = is_target_type("ground", options_.targets) ? 1 : 0;
+      model_.target_triangles.insert(model_.target_triangles.end(), 2, target);
+      model_.triangles_by_type["ground"] += 2;
+      ++model_.objects_by_type["ground"];
     }
   }
 
@@ -277,11 +344,26 @@ class Reader {
   CityJsonOptions options_;
   CityModel model_;
   std::vector<Vec3d> vertices_;
-  std::vector<std::pair<const json*, std::string>> selected_;
+  struct Selected {
+    const json* geometry;
+    const std::string* id;
+    std::size_t type;  ///< index into type_names_
+  };
+  std::vector<Selected> selected_;
+  std::vector<std::string> type_names_;
   std::vector<std::array<int, 3>> triangles_;
+  std::vector<std::size_t> triangle_types_;  ///< per entry of triangles_
+  std::vector<GroundPoint> bases_;           ///< CRS coordinates
+  std::vector<Eigen::AlignedBox2d> footprints_;  ///< of target objects, CRS coordinates
 };
 
 }  // namespace
+
+bool is_target_type(const std::string& type, const std::vector<std::string>& targets) {
+  for (const std::string& t : targets)
+    if (t == "all" || (!t.empty() && type.rfind(t, 0) == 0)) return true;
+  return false;
+}
 
 CityModel read_cityjson(const std::filesystem::path& path, const CityJsonOptions& options) {
   return Reader(path, options).read();

@@ -4,13 +4,17 @@
 // has one; `metadata.referenceSystem` is kept. Of each city object the geometry of the selected
 // LoD is used (by default its highest); Solid, MultiSolid, CompositeSolid, MultiSurface and
 // CompositeSurface geometries are read, polygons with holes are triangulated by ear clipping with
-// hole bridges. Buildings are the objects of type Building, BuildingPart, BuildingInstallation,
-// BuildingConstructiveElement; bridges and OtherConstruction count as well (all stand on the
-// ground and must be avoided). Other types (terrain, vegetation, roads, ...) are skipped: the
-// ground plane stands in for the terrain.
+// hole bridges. Every city object with geometry enters the mesh (vegetation, furniture, generic
+// objects, terrain, ...: all must be avoided and all occlude); the `targets` types are the ones
+// planning samples, marked per triangle. The synthetic ground plane (type "ground") lies at the
+// lowest vertex of the model. Object and triangle counts per type are logged.
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "reconplan/geometry/mesh.h"
 #include "reconplan/proxy/georeference.h"
@@ -21,6 +25,19 @@ struct CityJsonOptions {
   std::string lod;               ///< e.g. "2" or "1.2"; empty: each object's highest LoD
   double ground_margin_m = 10;   ///< the ground plane extends this far beyond the buildings
   bool ground_plane = true;
+  /// Types whose surfaces planning samples: a name matches every type it prefixes ("Building"
+  /// matches BuildingPart, BuildingInstallation, ...); "ground" is the synthetic ground plane;
+  /// "all" matches everything.
+  std::vector<std::string> targets = {"Building", "Bridge", "OtherConstruction"};
+};
+
+/// True if `type` is one of `targets` (see CityJsonOptions::targets).
+bool is_target_type(const std::string& type, const std::vector<std::string>& targets);
+
+/// A point on the ground: the lowest vertex of an object, at the centre of its footprint.
+struct GroundPoint {
+  Vec2d xy;  ///< local coordinates
+  double z;
 };
 
 struct CityModel {
@@ -28,7 +45,13 @@ struct CityModel {
   Georeference georeference;
   std::string version;
   std::vector<std::string> lods_available;  ///< over all buildings, sorted
-  std::size_t buildings = 0;       ///< objects that contributed geometry
+  std::vector<std::uint8_t> target_triangles;  ///< per mesh triangle: 1 if of a `targets` type
+  std::map<std::string, std::size_t> objects_by_type;    ///< objects that contributed geometry
+  std::map<std::string, std::size_t> triangles_by_type;  ///< mesh triangles per type ("ground": the plane)
+  std::vector<Eigen::AlignedBox2d> target_footprints;  ///< local (x, y) box of each target object
+  std::vector<GroundPoint> object_bases;  ///< of every non-terrain object (ground model without TINRelief)
+  bool has_terrain = false;        ///< a TINRelief object contributed geometry
+  std::size_t buildings = 0;       ///< target objects that contributed geometry
   std::size_t surfaces = 0;        ///< polygons triangulated
   std::size_t skipped_surfaces = 0;   ///< degenerate or untriangulable polygons (logged)
   std::size_t skipped_geometries = 0; ///< geometry instances (templates), unknown types
@@ -36,7 +59,8 @@ struct CityModel {
 };
 
 /// Throws InputError with the path and the reason: unreadable or invalid JSON, not CityJSON,
-/// unsupported version, vertex indices out of range, no buildings, no geometry at the LoD asked for.
+/// unsupported version, vertex indices out of range, no object of a target type (no buildings), no
+/// geometry at the LoD asked for.
 CityModel read_cityjson(const std::filesystem::path& path, const CityJsonOptions& options = {});
 
 }  // namespace reconplan::proxy

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "reconplan/airspace/ground_model.h"
 #include "reconplan/proxy/height_map_filters.h"
 #include "reconplan/proxy/height_map_mesher.h"
 #include "reconplan/util/error.h"
@@ -41,8 +42,6 @@ void HeightMapAirspaceOptions::check() const {
 void add_height_map_airspace_parameters(ParameterSchema& schema) {
   schema.real("height_map_cell_m", 0.0).range(0.0, 1000.0).with_unit("m")
       .describe("height_map model: airspace grid cell; 0 = max(proxy cell, min_distance_m / 5)");
-  schema.real("ground_window_m", 50.0).range(0.0, 100000.0).with_unit("m")
-      .describe("height_map model: the ground is the lowest surface within this radius");
   schema.text("geofence_file", "")
       .describe("height_map model: GeoJSON polygons with property kind = include/exclude, in the input's coordinates");
 }
@@ -78,7 +77,13 @@ HeightMapAirspace::HeightMapAirspace(const HeightMap& surface, const HeightMapAi
   const int margin = static_cast<int>(std::ceil(options_.bounds_margin_m / grid.cell_size - 1e-9));
   if (margin > 0) grid = extend_clamped(grid, margin);
 
-  ground_ = min_filter_square(grid, static_cast<int>(std::ceil(options_.ground_window_m / grid.cell_size)));
+  // The ground below the drone: the opening of the surface (ground_model.h), which keeps the
+  // terrain's slopes and removes buildings, where the minimum alone would drop a slope by its
+  // whole window and measure the ceiling from the bottom of a valley.
+  ground_ = grid;
+  const int window = static_cast<int>(std::ceil(options_.ground_window_m / grid.cell_size));
+  ground_.z = square_filter(square_filter(grid.z, grid.width, grid.height, window, true), grid.width, grid.height,
+                            window, false);
   lower_ = dilate_ball(grid, options_.min_distance_m);
   ceiling_ = ground_;
   for (std::size_t k = 0; k < lower_.z.size(); ++k) {

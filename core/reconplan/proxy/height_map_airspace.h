@@ -3,7 +3,8 @@
 //   - above the proxy's height map dilated by a ball of radius min_distance_m (so at least that
 //     far from every surface of the proxy),
 //   - at least floor_above_ground_m and at most ceiling_above_ground_m above the ground (the
-//     lowest surface within ground_window_m),
+//     morphological opening of the surface with a square window of half-width ground_window_m:
+//     the terrain without buildings; ground_model.h),
 //   - inside the height map's extent grown by bounds_margin_m (the grown border repeats the edge
 //     heights), and inside/outside the geofence polygons.
 //
@@ -30,7 +31,7 @@
 // | floor_above_ground_m   | real | 2.5     | lowest altitude above ground (0: the dilation only)  |
 // | bounds_margin_m        | real | 10      | growth of the height map's extent                    |
 // | height_map_cell_m      | real | 0       | airspace grid cell; 0: max(proxy cell, min_distance/5)|
-// | ground_window_m        | real | 50      | ground = lowest surface within this radius           |
+// | ground_window_m        | real | 50      | ground = opening of the surface, this half-width     |
 // | geofence_file          | text | ""      | GeoJSON polygons with "kind": include / exclude      |
 #include <filesystem>
 #include <vector>
@@ -49,14 +50,14 @@ struct HeightMapAirspaceOptions {
   double floor_above_ground_m = 2.5;    ///< lowest altitude above ground
   double bounds_margin_m = 10;          ///< growth of the height map's extent
   double cell_size_m = 0;               ///< airspace grid cell; 0: max(proxy cell, min_distance/5)
-  double ground_window_m = 50;          ///< radius of the window the ground is the lowest surface of
+  double ground_window_m = 50;          ///< half-width of the window of the ground's opening
   std::filesystem::path geofence_file;  ///< GeoJSON; empty: no geofence
 
   /// Throws ConfigError naming the bad field.
   void check() const;
 };
 
-/// Adds height_map_cell_m, ground_window_m and geofence_file to the airspace section's schema.
+/// Adds height_map_cell_m and geofence_file (ground_window_m is shared with the min-distance model) to the airspace section's schema.
 void add_height_map_airspace_parameters(ParameterSchema& schema);
 /// Reads the options from a section bound against airspace_schema() plus the parameters above.
 HeightMapAirspaceOptions height_map_airspace_options(const ParameterSet& params);

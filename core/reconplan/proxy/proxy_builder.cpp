@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
@@ -46,15 +48,22 @@ void height_map_proxy(HeightMap map, const ProxyOptions& options, bool median, b
   const std::size_t valid = map.count_valid();
   grid["valid_cells"] = valid;
   if (valid == 0) throw InputError("proxy: no data falls into the height map");
-  if (median) map = median_filter_3x3(map);
+  // The filter is for sampling: the airspace keeps the maxima it removes (issue 16).
+  HeightMap raw;
+  if (median) {
+    raw = map;
+    map = median_filter_3x3(map);
+  }
   grid["median_filter"] = median;
   if (fill) {
     const HoleFillStats stats = fill_holes(map);
     grid["holes_filled"] = stats.filled;
     grid["hole_fill_passes"] = stats.passes;
+    if (median) fill_holes(raw);
   }
   // What hole filling cannot reach (or everything, without it) becomes ground: the lowest height.
-  const std::size_t grounded = fill_invalid(map, map.height_range().first);
+  const float lowest = median ? std::min(map.height_range().first, raw.height_range().first) : map.height_range().first;
+  const std::size_t grounded = fill_invalid(map, lowest);
   grid["filled_with_ground"] = grounded;
   if (grounded > 0)
     spdlog::info("proxy: {} of {} cells had no data and were set to the lowest height", grounded, map.num_cells());
@@ -62,6 +71,15 @@ void height_map_proxy(HeightMap map, const ProxyOptions& options, bool median, b
   HeightMapMeshOptions mesh_options;
   mesh_options.discontinuity_m = options.discontinuity_m > 0 ? options.discontinuity_m : 3.0 * map.cell_size;
   mesh_options.simplify = options.simplify;
+  std::size_t maxima_kept = 0;
+  if (median) {
+    fill_invalid(raw, lowest);
+    for (std::size_t k = 0; k < raw.z.size(); ++k) {
+      if (raw.z[k] > map.z[k]) ++maxima_kept;
+      raw.z[k] = std::max(raw.z[k], map.z[k]);
+    }
+  }
+  grid["obstacle_cells_above_filtered"] = maxima_kept;
   MeshedHeightMap meshed = mesh_height_map(map, mesh_options);
   grid["saddles_raised"] = meshed.saddles_raised;
   grid["discontinuity_m"] = mesh_options.discontinuity_m;
@@ -69,6 +87,54 @@ void height_map_proxy(HeightMap map, const ProxyOptions& options, bool median, b
                                    {"simplified", meshed.mesh.num_triangles()}};
   proxy.mesh = std::move(meshed.mesh);
   proxy.height_map = std::move(meshed.surface_max);
+  if (maxima_kept > 0) {
+    spdlog::info("proxy: the median filter lowered {} cells; the airspace keeps clear of their unfiltered maxima",
+                 maxima_kept);
+    MeshedHeightMap obstacles = mesh_height_map(raw, mesh_options);
+    proxy.statistics["obstacle_triangles"] = obstacles.mesh.num_triangles();
+    proxy.obstacles = std::move(obstacles.mesh);
+    proxy.height_map = std::move(obstacles.surface_max);
+  }
+}
+
+/// The ground of a city model without terrain: its objects' bases, interpolated by inverse
+/// distance weighting (power 2) on a grid of at most 256 × 256 nodes over the mesh. Bases are
+/// first reduced to the lowest per cell of a 64 × 64 grid, so the cost stays bounded.
+GroundGrid ground_from_bases(const std::vector<GroundPoint>& bases, const Box3f& box) {
+  GroundGrid g;
+  if (bases.empty()) return g;
+  const Vec2d lo = box.min().head<2>().cast<double>(), hi = box.max().head<2>().cast<double>();
+  const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  std::vector<GroundPoint> points = bases;
+  if (points.size() > 4096) {
+    const double bucket = std::max(extent / 64.0, 1e-6);
+    std::map<std::pair<int, int>, GroundPoint> lowest;
+    for (const GroundPoint& b : bases) {
+      const std::pair<int, int> key(static_cast<int>((b.xy.x() - lo.x()) / bucket), static_cast<int>((b.xy.y() - lo.y()) / bucket));
+      auto [it, inserted] = lowest.try_emplace(key, b);
+      if (!inserted && b.z < it->second.z) it->second = b;
+    }
+    points.clear();
+    for (const auto& [key, b] : lowest) points.push_back(b);
+  }
+  g.spacing = std::max(5.0, extent / 255.0);
+  g.origin = lo;
+  g.nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / g.spacing)) + 1;
+  g.ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / g.spacing)) + 1;
+  g.heights.resize(static_cast<std::size_t>(g.nx) * g.ny);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const Vec2d node = g.origin + g.spacing * Vec2d(i, j);
+      double weights = 0.0, sum = 0.0;
+      for (const GroundPoint& b : points) {
+        const double d2 = (b.xy - node).squaredNorm() + 1e-6;
+        weights += 1.0 / d2;
+        sum += b.z / d2;
+      }
+      g.at(i, j) = static_cast<float>(sum / weights);
+    }
+  g.source = "bases of " + std::to_string(bases.size()) + " city objects, inverse distance weighted";
+  return g;
 }
 
 HeightMap grid_for_mesh(const TriangleMesh& mesh, double cell, const ProxyOptions& options, const std::string& what) {
@@ -228,6 +294,12 @@ void ProxyOptions::check() const {
   if (!(discontinuity_m >= 0)) bad("discontinuity_m", "must be >= 0 (0: three cells)");
   if (!(ground_margin_m >= 0)) bad("ground_margin_m", "must be >= 0");
   if (max_cells < 1) bad("max_cells", "must be >= 1");
+  if (!(target_buffer_m >= 0)) bad("target_buffer_m", "must be >= 0 (0: no buffer)");
+  if (target_buffer_m > 0 && source != ProxySource::CityJson)
+    bad("target_buffer_m", "applies to cityjson models (their objects); for other inputs set area_of_interest");
+  if (target_buffer_m > 0 && !area_of_interest.empty())
+    bad("target_buffer_m", "and area_of_interest are both set; choose one");
+  if (targets.empty()) bad("targets", "must name at least one type (e.g. Building, or all)");
 }
 
 ParameterSchema proxy_schema() {
@@ -251,6 +323,13 @@ ParameterSchema proxy_schema() {
   s.real("ground_margin_m", 10.0).range(0.0, 10000.0).with_unit("m")
       .describe("cityjson: the ground plane extends this far beyond the buildings");
   s.integer("max_cells", 50'000'000).range(1, 2'000'000'000).describe("largest height map allowed (memory guard)");
+  s.text("area_of_interest", "")
+      .describe("GeoJSON polygon(s) in the input's CRS or WGS84 lon/lat: samples and initial views inside, obstacles from everywhere");
+  s.real("target_buffer_m", 0.0).range(0.0, 100000.0).with_unit("m")
+      .describe("cityjson: > 0 = the area of interest is the target objects' footprints grown by this");
+  s.text("targets", "Building,Bridge,OtherConstruction")
+      .describe("cityjson: comma-separated object types planning samples (a name matches the types it prefixes; "
+                "ground = the synthetic ground plane; all); every object is an obstacle whatever this says");
   return s;
 }
 
@@ -278,6 +357,24 @@ ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::pa
   o.remesh = params.get_bool("remesh");
   o.ground_margin_m = params.get_real("ground_margin_m");
   o.max_cells = params.get_int("max_cells");
+  const std::string& aoi = params.get_string("area_of_interest");
+  if (!aoi.empty()) {
+    o.area_of_interest = aoi;
+    if (o.area_of_interest.is_relative() && !base_dir.empty()) o.area_of_interest = base_dir / o.area_of_interest;
+  }
+  o.target_buffer_m = params.get_real("target_buffer_m");
+  if (o.target_buffer_m > 0 && o.source != ProxySource::CityJson)
+    params.fail("target_buffer_m", "target_buffer_m applies to cityjson models; for other inputs set area_of_interest");
+  if (o.target_buffer_m > 0 && !o.area_of_interest.empty())
+    params.fail("target_buffer_m", "target_buffer_m and area_of_interest are both set; choose one");
+  o.targets.clear();
+  std::stringstream list(params.get_string("targets"));
+  for (std::string item; std::getline(list, item, ',');) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) o.targets.push_back(item);
+  }
+  if (o.targets.empty()) params.fail("targets", "targets must name at least one CityJSON type (e.g. Building) or all");
   o.check();
   return o;
 }
@@ -308,14 +405,41 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
       CityJsonOptions city_options;
       city_options.lod = options.lod;
       city_options.ground_margin_m = options.ground_margin_m;
+      city_options.targets = options.targets;
       CityModel model = read_cityjson(options.path, city_options);
       proxy.georeference = model.georeference;
       proxy.statistics["cityjson"] = {{"version", model.version},     {"buildings", model.buildings},
                                       {"surfaces", model.surfaces},   {"skipped_surfaces", model.skipped_surfaces},
-                                      {"lods", model.lods_available}, {"lod", options.lod.empty() ? "highest" : options.lod}};
+                                      {"lods", model.lods_available}, {"lod", options.lod.empty() ? "highest" : options.lod},
+                                      {"objects_by_type", model.objects_by_type},
+                                      {"triangles_by_type", model.triangles_by_type},
+                                      {"targets", options.targets}};
+      if (!model.has_terrain) proxy.ground = ground_from_bases(model.object_bases, bounding_box(model.mesh));
+      if (!proxy.ground.empty()) proxy.statistics["ground"] = proxy.ground.source;
+      std::vector<std::uint8_t> targets = std::move(model.target_triangles);
       mesh_proxy(std::move(model.mesh), options, options.path.string(), proxy);
+      if (!options.remesh) proxy.target_triangles = std::move(targets);  // a remeshed proxy has no types
+      if (options.target_buffer_m > 0) {
+        for (const Eigen::AlignedBox2d& f : model.target_footprints) {
+          const Vec2d lo = f.min() - Vec2d::Constant(options.target_buffer_m);
+          const Vec2d hi = f.max() + Vec2d::Constant(options.target_buffer_m);
+          proxy.area_of_interest.add({lo, Vec2d(hi.x(), lo.y()), hi, Vec2d(lo.x(), hi.y())});
+        }
+        proxy.area_of_interest.set_description(std::to_string(model.target_footprints.size()) +
+                                               " target footprints grown by " +
+                                               std::to_string(options.target_buffer_m) + " m");
+      }
       break;
     }
+  }
+  if (!options.area_of_interest.empty())
+    proxy.area_of_interest = read_area_of_interest(options.area_of_interest, proxy.georeference);
+  if (!proxy.area_of_interest.empty()) {
+    const double area = proxy.area_of_interest.area_m2();
+    proxy.statistics["area_of_interest"] = {{"description", proxy.area_of_interest.description()},
+                                            {"polygons", proxy.area_of_interest.size()}, {"area_m2", area}};
+    spdlog::info("proxy: area of interest {} ({:.3f} km2): samples and initial views inside it, obstacles from everywhere",
+                 proxy.area_of_interest.description(), area / 1e6);
   }
   proxy.statistics["vertices"] = proxy.mesh.num_vertices();
   proxy.statistics["time_s"] = seconds_since(start);

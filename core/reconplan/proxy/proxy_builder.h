@@ -20,15 +20,27 @@
 // | remesh          | bool | false         | mesh / cityjson: replace the input by its height-map proxy   |
 // | ground_margin_m | real | 10            | cityjson: the ground plane extends this far beyond buildings |
 // | max_cells       | int  | 50000000      | refuse height maps larger than this (memory guard)           |
+// | area_of_interest| text | ""            | GeoJSON polygon(s), input CRS or WGS84 lon/lat: samples and initial views inside, obstacles from everywhere |
+// | target_buffer_m | real | 0             | cityjson: > 0: the area of interest is the target objects' footprints grown by this |
+// | targets         | text | Building,Bridge,OtherConstruction | cityjson: comma-separated types planning samples (prefixes; "ground": the synthetic plane; "all"); every type is an obstacle |
+//
+// What the airspace keeps clear of (Proxy::obstacle_mesh()) is the unfiltered data: every CityJSON
+// object whatever `targets` says, and for height-map sources the cell maxima of the input before
+// the median filter (the filtered proxy is what planning samples and ray-casts). The ground below
+// the drone (Proxy::ground) comes from the building bases of a CityJSON model without TINRelief;
+// for every other input the airspace estimates it from the obstacles' top surface.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "reconplan/airspace/ground_model.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/geometry/mesh.h"
+#include "reconplan/proxy/area_of_interest.h"
 #include "reconplan/proxy/georeference.h"
 #include "reconplan/proxy/height_map.h"
 #include "reconplan/proxy/height_map_airspace.h"
@@ -51,6 +63,9 @@ struct ProxyOptions {
   bool remesh = false;
   double ground_margin_m = 10;
   std::int64_t max_cells = 50'000'000;
+  std::vector<std::string> targets = {"Building", "Bridge", "OtherConstruction"};  ///< cityjson: sampled types
+  std::filesystem::path area_of_interest;  ///< GeoJSON; empty: none
+  double target_buffer_m = 0;              ///< cityjson: > 0: area of interest around the targets
 
   /// Throws ConfigError naming the bad field.
   void check() const;
@@ -63,9 +78,19 @@ ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::pa
 
 struct Proxy {
   TriangleMesh mesh;          ///< the proxy, local coordinates (x east, y north, z up)
-  HeightMap height_map;       ///< every point of `mesh` lies in some column cell × (−∞, height]
+  /// What the airspace avoids where it differs from `mesh` (the unfiltered maxima of a height-map
+  /// source); empty: `mesh` itself.
+  TriangleMesh obstacles;
+  /// Per triangle of `mesh`: 1 where planning samples it (proxy.targets); empty: every triangle.
+  std::vector<std::uint8_t> target_triangles;
+  /// The ground below the drone where the input defines it; empty: the airspace estimates it.
+  GroundGrid ground;
+  AreaOfInterest area_of_interest;  ///< empty: everywhere
+  HeightMap height_map;       ///< every point of obstacle_mesh() lies in some column cell × (−∞, height]
   Georeference georeference;  ///< the local frame on Earth (origin zero and unknown CRS for built-in scenes)
   nlohmann::json statistics;  ///< cells, triangles before/after simplification, time, memory
+
+  const TriangleMesh& obstacle_mesh() const { return obstacles.empty() ? mesh : obstacles; }
 };
 
 /// Builds the proxy. `scene` is the ground-truth mesh of a built-in scene and is needed (only)
