@@ -16,6 +16,8 @@ ParameterSchema scene_schema() {
   s.text("mesh", "").describe("mesh file (OBJ, PLY, OFF) used instead of the preset; relative to the config file");
   s.real("tessellation_m", 0.0).min(0.0).with_unit("m").describe(
       "refine until no edge is longer (dense benchmark meshes); 0 keeps the preset's value");
+  s.real("area_km2", 0.0).range(0.0, 100.0).with_unit("km2").describe(
+      "> 0: the preset grown or shrunk to this ground area at its density (e.g. district at 0.01, 0.1, 1); 0: as is");
   return s;
 }
 
@@ -47,8 +49,11 @@ UrbanScene scene_from_mesh(const ParameterSet& params) {
 }  // namespace
 
 UrbanScene make_scene(const ParameterSet& params) {
-  if (!params.get_string("mesh").empty()) return scene_from_mesh(params);
-  SceneSpec spec = scene_preset(params.get_string("preset"));
+  if (!params.get_string("mesh").empty()) {
+    if (params.get_real("area_km2") > 0.0) params.fail("area_km2", "area_km2 scales a preset; it cannot resize a mesh");
+    return scene_from_mesh(params);
+  }
+  SceneSpec spec = scaled_scene(scene_preset(params.get_string("preset")), params.get_real("area_km2"));
   const double tessellation = params.get_real("tessellation_m");
   if (tessellation > 0.0) {
     if (tessellation < 0.05) params.fail("tessellation_m", "must be 0 (off) or ≥ 0.05 m");

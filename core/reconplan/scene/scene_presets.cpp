@@ -150,6 +150,34 @@ SceneSpec oldcity_like() {
   return s;
 }
 
+/// A city district of mixed blocks at old-city density (about 2,000 buildings per km²); its size is
+/// the `scene.area_km2` parameter (0.01 km² as the preset), for the city-size benchmarks.
+SceneSpec district() {
+  SceneSpec s;
+  s.name = "district";
+  s.area_m2 = 10000.0;
+  s.buildings = 20;
+  s.empty_lots = 2;
+  s.min_height_m = 8.0;
+  s.max_height_m = 30.0;
+  s.street_width_m = 8.0;
+  s.min_fill = 0.55;
+  s.max_fill = 0.85;
+  s.weight_rectangle = 1.0;
+  s.weight_l_shape = 0.4;
+  s.weight_u_shape = 0.2;
+  s.weight_courtyard = 0.2;
+  s.weight_flat = 1.0;
+  s.weight_gable = 1.0;
+  s.weight_hip = 0.6;
+  s.towers = 1;
+  s.passages = 1;
+  s.attached_canopies = 2;
+  s.freestanding_canopies = 1;
+  s.balcony_stacks = 2;
+  return s;
+}
+
 SceneSpec goth1_dense() {
   SceneSpec s = goth1_like();
   s.name = "goth1-dense";
@@ -166,6 +194,7 @@ const std::vector<std::pair<std::string, Preset>>& presets() {
       {"uk1-like", {"UK-1 scale: large L/U/courtyard blocks, hip roofs, a tower", uk1_like()}},
       {"oldcity-like", {"Old-City scale: 60 simple buildings with pitched roofs", oldcity_like()}},
       {"goth1-dense", {"goth1-like refined to about 1M triangles, for GPU benchmarks", goth1_dense()}},
+      {"district", {"mixed city district, 20 buildings per hectare; size with scene.area_km2 (0.01, 0.1, 1)", district()}},
   };
   return table;
 }
@@ -192,6 +221,22 @@ std::vector<std::string> scene_preset_names() {
   std::vector<std::string> names;
   for (const auto& [key, preset] : presets()) names.push_back(key);
   return names;
+}
+
+SceneSpec scaled_scene(SceneSpec spec, double area_km2) {
+  if (!(area_km2 > 0.0)) return spec;
+  const double factor = area_km2 * 1e6 / spec.area_m2;
+  const auto scale = [&](int n, int at_least) { return std::max(at_least, static_cast<int>(std::lround(n * factor))); };
+  spec.area_m2 = area_km2 * 1e6;
+  spec.buildings = scale(spec.buildings, 1);
+  spec.empty_lots = scale(spec.empty_lots, 0);
+  spec.towers = scale(spec.towers, 0);
+  spec.passages = scale(spec.passages, 0);
+  spec.bridges = scale(spec.bridges, 0);
+  spec.attached_canopies = scale(spec.attached_canopies, 0);
+  spec.freestanding_canopies = scale(spec.freestanding_canopies, 0);
+  spec.balcony_stacks = scale(spec.balcony_stacks, 0);
+  return spec;
 }
 
 }  // namespace reconplan

@@ -12,6 +12,7 @@
 //   uk1-like        27,565        8     41.0   large L/U/courtyard blocks, hip roofs, a tower
 //   oldcity-like    28,896       60     34.0   60 simple buildings with pitched roofs
 //   goth1-dense     12,255        5     46.5   goth1-like refined to ≈1M triangles (GPU benchmarks)
+//   district        10,000       20     30.0   mixed blocks; sized by scene.area_km2 (city-size runs)
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ namespace reconplan {
 SceneSpec scene_preset(const std::string& name);
 /// All preset names, the default first.
 std::vector<std::string> scene_preset_names();
+/// The spec grown or shrunk to `area_km2` (> 0) at the same density: building count, lots and
+/// features scale with the area; area_km2 ≤ 0 returns the spec unchanged.
+SceneSpec scaled_scene(SceneSpec spec, double area_km2);
 /// One line describing the preset (for `reconplan scene --list`).
 std::string scene_preset_summary(const std::string& name);
 
