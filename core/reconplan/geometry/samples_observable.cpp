@@ -4,10 +4,12 @@
 #include <tbb/parallel_for.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
 #include "reconplan/geometry/triangle_bvh.h"
+#include "reconplan/util/progress.h"
 
 namespace reconplan {
 namespace {
@@ -48,6 +50,8 @@ UnobservableSamples remove_unobservable_samples(SampleSet& samples, const Triang
     return hit->t >= kFreeDistanceM ? Ray::Free : Ray::Blocked;
   };
   std::vector<std::uint8_t> keep(samples.size(), 1);
+  Progress progress("observable samples", samples.size());
+  std::atomic<std::uint64_t> done{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Vec3d n = samples.normals[i].cast<double>().normalized();
@@ -63,7 +67,9 @@ UnobservableSamples remove_unobservable_samples(SampleSet& samples, const Triang
       }
       keep[i] = observable ? 1 : 0;
     }
+    progress.update(done += r.size());
   });
+  progress.finish();
   for (std::size_t i = 0; i < samples.size(); ++i)
     if (!keep[i]) out.removed_area_m2 += samples.areas[i];
   out.removed = retain_samples(samples, [&](std::size_t i) { return keep[i] != 0; });

@@ -1,13 +1,25 @@
 #include "reconplan/pipeline/stage_timer.h"
 
+#include <new>
+
 #include <spdlog/spdlog.h>
+
+#include "reconplan/util/error.h"
 
 namespace reconplan {
 
 void StageTimer::run(const std::string& name, const std::function<nlohmann::json()>& body) {
   spdlog::info("stage {}: started", name);
   const auto start = std::chrono::steady_clock::now();
-  nlohmann::json result = body();
+  nlohmann::json result;
+  try {
+    result = body();
+  } catch (const std::bad_alloc&) {
+    // Never a bare std::bad_alloc: say where, and what makes the plan smaller.
+    throw InputError("stage " + name + " ran out of memory; the input is too large for this machine at these "
+                     "settings: set an area of interest (proxy.area_of_interest, proxy.target_buffer_m), restrict "
+                     "proxy.targets, or lower sampling.density_per_m2");
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary_["stages"][name] = seconds;
   if (!result.is_null()) summary_["results"][name] = std::move(result);

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
+#include "reconplan/airspace/vertical_room.h"
 #include "reconplan/tour/tour_legs.h"
 #include "reconplan/trajectory/bspline.h"
 #include "reconplan/trajectory/flights.h"
@@ -121,8 +122,9 @@ class LegProvider {
     if (!path) {
       throw InputError(fmt::format("trajectory: {} ({} → {}) has no collision-free route through the airspace at "
                                    "{} m resolution; the view is unreachable (lower trajectory.route_resolution_m "
-                                   "or move the view)",
-                                   what, point_str(a), point_str(b), options_.route_resolution_m));
+                                   "or move the view). At the start {}; at the end {}",
+                                   what, point_str(a), point_str(b), options_.route_resolution_m,
+                                   describe_vertical_room(*airspace_, a), describe_vertical_room(*airspace_, b)));
     }
     ++routed_;
     return *path;
