@@ -42,6 +42,8 @@ airspace:
   ceiling_above_ground_m: 120 # common legal limit
   floor_above_ground_m: 2.5
   bounds_margin_m: 10         # how far the airspace extends beyond the scene's footprint
+  ground_window_m: 50         # floor/ceiling are above the ground below the drone: the terrain with
+                              # everything narrower than 2 x this removed (docs/real-world-inputs.md)
 
 initial_views:
   pattern: nadir_grid         # nadir_grid, oblique_grid, uniform

@@ -24,9 +24,12 @@ def plan_points(out: Path):
         for f in t["flights"]:
             points += [w["position"] for w in f["waypoints"]]
             points += [s[:3] for s in f["samples"]]
-    for line in (out / "views.csv").read_text().splitlines()[1:]:
+    lines = [l for l in (out / "views.csv").read_text().splitlines() if l and not l.startswith("#")]
+    header = lines[0].split(",")
+    ix, iy, iz = header.index("x"), header.index("y"), header.index("z")
+    for line in lines[1:]:
         cols = line.split(",")
-        points.append([float(c) for c in cols[:3]])
+        points.append([float(cols[ix]), float(cols[iy]), float(cols[iz])])
     return np.array(points, dtype=float) + origin
 
 
