@@ -7,23 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <ogr_spatialref.h>
 
+#include "reconplan/proxy/geofence.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan::proxy {
 namespace {
 
 using nlohmann::json;
-
-bool inside_ring(const AreaOfInterest::Polygon& ring, const Vec2d& p) {
-  bool in = false;
-  for (std::size_t k = 0, m = ring.size() - 1; k < ring.size(); m = k++) {
-    const Vec2d& a = ring[k];
-    const Vec2d& b = ring[m];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
 
 /// The outer rings of every polygon in a GeoJSON object, in file coordinates.
 void collect_rings(const json& node, std::vector<std::vector<Vec2d>>& rings, const std::string& where) {
@@ -92,7 +82,7 @@ void AreaOfInterest::add(Polygon polygon, std::string label) {
 bool AreaOfInterest::contains(const Vec2d& xy) const {
   if (!bounds_.contains(xy)) return false;
   for (std::size_t k = 0; k < polygons_.size(); ++k)
-    if (boxes_[k].contains(xy) && inside_ring(polygons_[k], xy)) return true;
+    if (boxes_[k].contains(xy) && inside_polygon(polygons_[k], xy)) return true;
   return false;
 }
 

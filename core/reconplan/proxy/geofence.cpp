@@ -12,17 +12,6 @@
 namespace reconplan::proxy {
 namespace {
 
-bool inside(const Geofence::Polygon& poly, const Vec2d& p) {
-  bool in = false;
-  for (std::size_t k = 0, m = poly.size() - 1; k < poly.size(); m = k++) {
-    const Vec2d& a = poly[k];
-    const Vec2d& b = poly[m];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
 double segment_distance(const Vec2d& a, const Vec2d& b, const Vec2d& p) {
   const Vec2d ab = b - a;
   const double len2 = ab.squaredNorm();
@@ -57,25 +46,36 @@ bool crosses_boundary(const Geofence::Polygon& poly, const Vec2d& a, const Vec2d
 
 }  // namespace
 
+bool inside_polygon(const std::vector<Vec2d>& poly, const Vec2d& p) {
+  bool in = false;
+  for (std::size_t k = 0, m = poly.size() - 1; k < poly.size(); m = k++) {
+    const Vec2d& a = poly[k];
+    const Vec2d& b = poly[m];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
 bool Geofence::allows(const Vec2d& p) const {
   for (const auto& poly : exclude)
-    if (inside(poly, p)) return false;
+    if (inside_polygon(poly, p)) return false;
   if (include.empty()) return true;
-  return std::any_of(include.begin(), include.end(), [&](const Polygon& poly) { return inside(poly, p); });
+  return std::any_of(include.begin(), include.end(), [&](const Polygon& poly) { return inside_polygon(poly, p); });
 }
 
 double Geofence::clearance(const Vec2d& p) const {
   double allowed = std::numeric_limits<double>::infinity();
   for (const auto& poly : exclude) {
     const double d = boundary_distance(poly, p);
-    if (inside(poly, p)) return -d;
+    if (inside_polygon(poly, p)) return -d;
     allowed = std::min(allowed, d);
   }
   if (include.empty()) return allowed;
   double best_inside = -std::numeric_limits<double>::infinity(), nearest_outside = std::numeric_limits<double>::infinity();
   for (const auto& poly : include) {
     const double d = boundary_distance(poly, p);
-    if (inside(poly, p)) best_inside = std::max(best_inside, d);
+    if (inside_polygon(poly, p)) best_inside = std::max(best_inside, d);
     else nearest_outside = std::min(nearest_outside, d);
   }
   if (best_inside < 0) return -nearest_outside;
@@ -88,7 +88,7 @@ bool Geofence::allows_segment(const Vec2d& a, const Vec2d& b) const {
     if (crosses_boundary(poly, a, b)) return false;
   if (include.empty()) return true;
   return std::any_of(include.begin(), include.end(), [&](const Polygon& poly) {
-    return inside(poly, a) && inside(poly, b) && !crosses_boundary(poly, a, b);
+    return inside_polygon(poly, a) && inside_polygon(poly, b) && !crosses_boundary(poly, a, b);
   });
 }
 

@@ -24,6 +24,9 @@ struct Geofence {
   bool allows_segment(const Vec2d& a, const Vec2d& b) const;
 };
 
+/// True if p lies inside the simple ring (even-odd rule; either orientation, not closed).
+bool inside_polygon(const std::vector<Vec2d>& ring, const Vec2d& p);
+
 /// Reads a GeoJSON FeatureCollection of Polygon / MultiPolygon features, each with a property
 /// "kind": "include" or "exclude", in the coordinates of the input data (its CRS, or local metres
 /// for inputs without one); they are shifted into the local frame with `georeference.origin`.
