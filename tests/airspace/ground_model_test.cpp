@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "height_field_mesh.h"
 #include "reconplan/airspace/min_distance_airspace.h"
 
 namespace reconplan {
@@ -61,19 +62,9 @@ TEST(GroundModel, SquareFilterMatchesBruteForce) {
 }
 
 /// A terrace: a 150 m wide pit at z = 0 next to a plateau at z = 118 (a vertical wall between),
-/// meshed as one height field of 5 m cells.
+/// meshed as one height field of 10 m cells.
 TriangleMesh terrace_mesh() {
-  TriangleMesh m;
-  const int n = 31;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) m.vertices.emplace_back(i * 10.f, j * 10.f, i >= 15 ? 118.f : 0.f);
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i;
-      m.triangles.emplace_back(a, a + 1, a + n + 1);
-      m.triangles.emplace_back(a, a + n + 1, a + n);
-    }
-  return m;
+  return test::height_field_mesh(31, 31, 10.f, [](float x, float) { return x >= 150.f ? 118.f : 0.f; });
 }
 
 TEST(MinDistanceAirspace, FloorAndCeilingFollowTheGroundBelow) {

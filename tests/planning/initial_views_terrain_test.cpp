@@ -2,6 +2,7 @@
 // the area of interest keeps only the views looking into it.
 #include <gtest/gtest.h>
 
+#include "../airspace/height_field_mesh.h"
 #include "reconplan/airspace/min_distance_airspace.h"
 #include "reconplan/planning/initial_views.h"
 
@@ -9,19 +10,7 @@ namespace reconplan {
 namespace {
 
 /// A slope rising 1 m per metre eastwards over 200 m × 100 m, as a height field mesh.
-TriangleMesh slope_mesh() {
-  TriangleMesh m;
-  const int nx = 21, ny = 11;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) m.vertices.emplace_back(i * 10.f, j * 10.f, i * 10.f);
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      const int a = j * nx + i;
-      m.triangles.emplace_back(a, a + 1, a + nx + 1);
-      m.triangles.emplace_back(a, a + nx + 1, a + nx);
-    }
-  return m;
-}
+TriangleMesh slope_mesh() { return test::height_field_mesh(21, 11, 10.f, [](float x, float) { return x; }); }
 
 TEST(InitialViewsOnTerrain, NadirGridFliesItsAltitudeAboveTheGroundBelow) {
   const TriangleMesh mesh = slope_mesh();
