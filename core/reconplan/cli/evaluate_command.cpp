@@ -7,26 +7,28 @@
 // or uniform; --pattern, --count and --altitude override it).
 //
 // `reconplan evaluate PLAN_DIR` scores a plan's output directory as the plan did: its resolved
-// config.yaml, its proxy.ply (the planning surface of it, as plan_engine.h builds it) and its
-// views.csv, so the figures equal those in its summary.json (which are printed beside them).
+// config.yaml, its proxy rebuilt from the inputs its summary.json records (the same samples, as
+// plan_engine.h builds them) and its views.csv, so the figures equal those in its summary.json
+// (which are printed beside them).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "reconplan/cli/command.h"
 #include "reconplan/cli/common.h"
-#include "reconplan/geometry/mesh_io.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/pipeline/camera_section.h"
 #include "reconplan/pipeline/plan_engine.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
 #include "reconplan/planning/initial_views_config.h"
+#include "reconplan/scene/scene_config.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan::cli {
@@ -69,28 +71,39 @@ std::filesystem::path plan_file(const std::filesystem::path& dir, const char* na
   return file;
 }
 
+nlohmann::json plan_summary(const std::filesystem::path& dir) {
+  const std::filesystem::path file = plan_file(dir, "summary.json");
+  std::ifstream in(file);
+  nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.is_object())
+    throw InputError("evaluate: " + file.string() + " is not a plan summary (invalid JSON); rerun the plan");
+  return summary;
+}
+
 /// The figures the plan recorded for its final views: the optimize stage's, or the initial
-/// network's where the plan ran no optimizer; null where summary.json has neither.
-nlohmann::json planned_figures(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  if (summary.is_discarded() || !summary.is_object()) return nullptr;
-  for (const char* stage : {"optimize", "initial_views"}) {
-    const nlohmann::json* figures = nullptr;
-    if (const auto results = summary.find("results"); results != summary.end() && results->is_object())
-      if (const auto s = results->find(stage); s != results->end() && s->is_object())
-        if (const auto f = s->find("figures"); f != s->end()) figures = &*f;
-    if (figures) return *figures;
-  }
+/// network's where the plan ran no optimizer; null where the summary has neither.
+nlohmann::json planned_figures(const nlohmann::json& summary) {
+  const auto results = summary.find("results");
+  if (results == summary.end() || !results->is_object()) return nullptr;
+  for (const char* stage : {"optimize", "initial_views"})
+    if (const auto s = results->find(stage); s != results->end() && s->is_object())
+      if (const auto f = s->find("figures"); f != s->end()) return *f;
   return nullptr;
 }
 
-std::unique_ptr<EngineSession> plan_dir_session(const EvaluateOptions& o, const ConfigNode& root,
+/// The engine the plan optimised against: its proxy rebuilt from the same inputs (recorded as
+/// absolute paths in its summary) and config, so targets, area of interest and the observable
+/// filter select the same samples.
+std::unique_ptr<EngineSession> plan_dir_session(const nlohmann::json& plan, const ConfigNode& root,
                                                 const PluginRegistry& registry, const Camera& camera) {
   const ParameterSet params = bind_parameters(proxy_schema(), section(root, "proxy"), "proxy");
-  proxy::Proxy proxy;
-  proxy.mesh = read_mesh(plan_file(o.plan_dir, "proxy.ply"));
-  return make_plan_engine(root, registry, proxy, proxy::proxy_options(params), camera);
+  proxy::ProxyOptions options = proxy::proxy_options(params);
+  use_recorded_proxy_inputs(options, plan.value("proxy_inputs", nlohmann::json()));
+  std::optional<UrbanScene> scene;
+  if (options.source == proxy::ProxySource::NadirCapture)
+    scene = make_scene(bind_parameters(scene_schema(), section(root, "scene"), "scene"));
+  const proxy::Proxy proxy = proxy::build_proxy(options, scene ? &scene->mesh : nullptr);
+  return make_plan_engine(root, registry, proxy, options, camera);
 }
 
 int run_evaluate(EvaluateOptions o) {
@@ -111,7 +124,8 @@ int run_evaluate(EvaluateOptions o) {
                               "evaluate";
   const PluginRegistry registry = discover_plugins(o.config, root);
   const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
-  auto session = of_plan ? plan_dir_session(o, root, registry, camera)
+  const nlohmann::json plan = of_plan ? plan_summary(o.plan_dir) : nlohmann::json();
+  auto session = of_plan ? plan_dir_session(plan, root, registry, camera)
                          : make_engine_session(scene_mesh_from_config(root), camera, root, registry);
 
   std::vector<ViewPose> views;
@@ -147,7 +161,7 @@ int run_evaluate(EvaluateOptions o) {
   write_views(out_dir / "views.csv", views);
   summary["outputs"]["views_csv"] = (out_dir / "views.csv").string();
   summary["statistics"] = session->backend->statistics();
-  const nlohmann::json planned = of_plan ? planned_figures(o.plan_dir) : nlohmann::json();
+  const nlohmann::json planned = of_plan ? planned_figures(plan) : nlohmann::json();
   if (of_plan) {
     summary["plan_dir"] = o.plan_dir;
     summary["planned_figures"] = planned;

@@ -15,6 +15,22 @@ const ConfigNode& section(const ConfigNode& root, const char* key) {
 
 }  // namespace
 
+nlohmann::json recorded_proxy_inputs(const proxy::ProxyOptions& options) {
+  nlohmann::json inputs = nlohmann::json::object();
+  std::error_code ec;  // absolute() only fails without a working directory; the path is kept then
+  if (!options.path.empty()) inputs["path"] = std::filesystem::absolute(options.path, ec).string();
+  if (!options.area_of_interest.empty())
+    inputs["area_of_interest"] = std::filesystem::absolute(options.area_of_interest, ec).string();
+  return inputs;
+}
+
+void use_recorded_proxy_inputs(proxy::ProxyOptions& options, const nlohmann::json& recorded) {
+  if (!recorded.is_object()) return;
+  if (const auto it = recorded.find("path"); it != recorded.end() && it->is_string()) options.path = it->get<std::string>();
+  if (const auto it = recorded.find("area_of_interest"); it != recorded.end() && it->is_string())
+    options.area_of_interest = it->get<std::string>();
+}
+
 std::uint64_t plan_seed(const ConfigNode& root) {
   return root.find("seed") ? static_cast<std::uint64_t>(root.at("seed").as_int()) : 1;
 }
@@ -22,8 +38,12 @@ std::uint64_t plan_seed(const ConfigNode& root) {
 std::unique_ptr<EngineSession> make_plan_engine(const ConfigNode& root, const PluginRegistry& registry,
                                                 const proxy::Proxy& proxy, const proxy::ProxyOptions& proxy_options,
                                                 const Camera& camera) {
-  const SamplingOptions sampling =
+  SamplingOptions sampling =
       sampling_options(bind_parameters(sampling_schema(), section(root, "sampling"), "sampling"), plan_seed(root));
+  // Only the targets (proxy.targets) inside the area of interest are sampled; everything occludes.
+  const std::vector<std::uint8_t> targets = planning_targets(proxy, proxy_options);
+  if (!targets.empty()) sampling.selection.triangles = &targets;
+  restrict_to_area(sampling.selection, proxy.area_of_interest);
   const EngineOptions engine = engine_options(bind_parameters(engine_schema(), section(root, "engine"), "engine"));
   auto heuristic = registry.create_from_config<Heuristic>(section(root, "heuristic"), "heuristic");
   auto backend = select_backend(registry, section(root, "backend"));

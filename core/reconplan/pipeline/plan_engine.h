@@ -5,6 +5,8 @@
 // an evaluation of a plan scores exactly the samples the plan optimised.
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "reconplan/camera/camera.h"
 #include "reconplan/config/config_node.h"
 #include "reconplan/planning/engine_session.h"
@@ -12,6 +14,13 @@
 #include "reconplan/proxy/proxy_builder.h"
 
 namespace reconplan {
+
+/// The proxy's input files as absolute paths (summary.json "proxy_inputs"): the resolved
+/// config.yaml keeps paths as the user wrote them, relative to a config or working directory
+/// that a later `reconplan evaluate PLAN_DIR` may not share.
+nlohmann::json recorded_proxy_inputs(const proxy::ProxyOptions& options);
+/// The input paths of `options` replaced by those a plan recorded (recorded_proxy_inputs).
+void use_recorded_proxy_inputs(proxy::ProxyOptions& options, const nlohmann::json& recorded);
 
 /// The config's top-level `seed` (1 where it has none).
 std::uint64_t plan_seed(const ConfigNode& root);

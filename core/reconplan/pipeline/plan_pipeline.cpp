@@ -17,6 +17,7 @@
 #include "reconplan/pipeline/camera_section.h"
 #include "reconplan/pipeline/plan_config.h"
 #include "reconplan/pipeline/plan_engine.h"
+#include "reconplan/pipeline/planning_surface.h"
 #include "reconplan/pipeline/stage_timer.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
@@ -110,6 +111,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   // --- scene and proxy ----------------------------------------------------------------------
   const ParameterSet proxy_params = bind_parameters(proxy_schema(), section(root, "proxy"), "proxy");
   const proxy::ProxyOptions proxy_opts = proxy::proxy_options(proxy_params, base_dir_of(proxy_params, "path"));
+  summary["proxy_inputs"] = recorded_proxy_inputs(proxy_opts);
   std::optional<UrbanScene> scene;
   if (proxy_opts.source == proxy::ProxySource::NadirCapture) {
     stages.run("scene", [&] {
@@ -138,7 +140,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     if (params.get_string("model") == "height_map") {
       airspace = proxy::build_height_map_airspace(proxy, proxy::height_map_airspace_options(params));
     } else {
-      airspace = std::make_unique<MinDistanceAirspace>(proxy.mesh, min_distance_airspace_options(params));
+      // The unfiltered data and every object (proxy_builder.h), with the input's ground if it has one.
+      airspace = std::make_unique<MinDistanceAirspace>(proxy.obstacle_mesh(), min_distance_airspace_options(params),
+                                                       proxy.ground);
     }
     nlohmann::json result = airspace->statistics();
     result["description"] = airspace->description();
@@ -170,7 +174,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   std::vector<ViewPose> views;
   stages.run("initial_views", [&] {
     const ParameterSet params = bind_parameters(initial_views_schema(), section(root, "initial_views"), "initial_views");
-    InitialNetwork network = make_initial_views(params, session->area(), camera, airspace.get());
+    NetworkArea area = session->area();
+    restrict_to_area(area, proxy.area_of_interest);
+    InitialNetwork network = make_initial_views(params, area, camera, airspace.get());
     if (network.views.empty()) {
       throw InputError("the initial network has no view inside the safe airspace (check initial_views.altitude_m "
                        "against airspace.ceiling_above_ground_m and the scene)");
