@@ -23,7 +23,10 @@ packages=(
   libcgal-dev                      # CGAL: proxy geometry
   libgdal-dev libgeographiclib-dev # GDAL, GeographicLib: rasters and geodetic mission export
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
+  python3                          # the bad-input catalogue (tests/catalogue)
 )
+# Only for scripts/fuzz.sh (libFuzzer targets, not part of the build or CI): `--fuzz` adds them.
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 
 is_installed() {
   dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"

@@ -22,6 +22,7 @@
 #include "reconplan/planning/evaluation_report.h"
 #include "reconplan/planning/initial_views_config.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/text_file.h"
 
 namespace reconplan::cli {
 namespace {
@@ -101,8 +102,7 @@ int run_evaluate(EvaluateOptions o) {
   summary["seconds"] = {{"set_views", set_views_s},
                         {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
   const auto summary_path = out_dir / "summary.json";
-  std::ofstream(summary_path) << summary.dump(2) << "\n";
-  if (!std::filesystem::exists(summary_path)) throw InputError("cannot write " + summary_path.string());
+  write_json_file(summary_path, summary);
 
   std::printf("%s\n", format_figures(figures, h_max).c_str());
   std::printf("written     %s\n", out_dir.string().c_str());

@@ -4,6 +4,7 @@
 //   reconplan export out/default --set 'mission.geodetic_origin={lat: 47.37, lon: 8.54, h: 410}'
 //   reconplan export out/default -o out/missions --set 'mission.formats=[qgc, kml]' --set mission.flavour=both
 // Without a geodetic origin in the config, the one stored in trajectory.json (if any) is used.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -29,6 +30,8 @@ struct ExportOptions {
 };
 
 nlohmann::json read_json_file(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("export: " + path.string() + " is a directory, not a JSON file");
   std::ifstream in(path);
   if (!in) throw InputError("export: cannot open " + path.string() + " (is this a plan output directory?)");
   try {
@@ -38,10 +41,22 @@ nlohmann::json read_json_file(const fs::path& path) {
   }
 }
 
-Camera camera_from(const nlohmann::json& trajectory) {
+/// [x, y, z] at `key` of the object `j`; anything else is an InputError naming the key. (The
+/// unchecked operator[] of a const json is undefined behaviour on a missing key or another type.)
+Vec3d vec3_at(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_array() || it->size() != 3 ||
+      !std::all_of(it->begin(), it->end(), [](const nlohmann::json& v) { return v.is_number(); })) {
+    throw InputError(where + "." + key + ": expected [x, y, z] (three numbers)");
+  }
+  return Vec3d((*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>());
+}
+
+Camera camera_from(const nlohmann::json& trajectory, const fs::path& path) {
   Camera camera;
   if (!trajectory.contains("camera")) return camera;
-  const auto& c = trajectory["camera"];
+  const auto& c = trajectory.at("camera");
+  if (!c.is_object()) throw InputError("export: " + path.string() + ": camera: expected an object");
   camera.name = c.value("name", camera.name);
   camera.sensor_width_mm = c.value("sensor_width_mm", camera.sensor_width_mm);
   camera.sensor_height_mm = c.value("sensor_height_mm", camera.sensor_height_mm);
@@ -59,6 +74,9 @@ int run_export(const ExportOptions& options) {
 
   const fs::path trajectory_path = plan_dir / "trajectory.json";
   const nlohmann::json trajectory_json = read_json_file(trajectory_path);
+  if (!trajectory_json.is_object()) {
+    throw InputError("export: " + trajectory_path.string() + ": expected a JSON object (a reconplan trajectory)");
+  }
   const Trajectory trajectory = trajectory_from_json(trajectory_json);
   fs::path views_path = plan_dir / "views.json";
   if (!fs::exists(views_path)) views_path = plan_dir / "views.csv";
@@ -72,23 +90,34 @@ int run_export(const ExportOptions& options) {
       }
     }
   }
-  if (!mission.mission.geodetic_origin && trajectory_json.contains("geodetic_origin") &&
-      trajectory_json["geodetic_origin"].is_object()) {
-    const auto& o = trajectory_json["geodetic_origin"];
-    mission.mission.geodetic_origin = GeodeticOrigin{o.at("lat").get<double>(), o.at("lon").get<double>(), o.value("h", 0.0)};
-    spdlog::info("export: using the geodetic origin stored in {}", trajectory_path.string());
-  }
-  mission.flights.max_speed_mps = trajectory_json.value("max_speed_mps", mission.flights.max_speed_mps);
-  mission.flights.waypoint_hold_s = trajectory_json.value("waypoint_hold_s", mission.flights.waypoint_hold_s);
   std::optional<Box3d> geofence;
-  if (trajectory_json.contains("geofence_enu")) {
-    const auto& g = trajectory_json["geofence_enu"];
-    geofence = Box3d(Vec3d(g["min"][0].get<double>(), g["min"][1].get<double>(), g["min"][2].get<double>()),
-                     Vec3d(g["max"][0].get<double>(), g["max"][1].get<double>(), g["max"][2].get<double>()));
+  Camera camera;
+  // Checked accessors only: .at/.value/.get throw json::exception on a wrong type, which is
+  // turned into one error naming the file below.
+  try {
+    if (!mission.mission.geodetic_origin && trajectory_json.contains("geodetic_origin") &&
+        trajectory_json.at("geodetic_origin").is_object()) {
+      const auto& o = trajectory_json.at("geodetic_origin");
+      mission.mission.geodetic_origin =
+          GeodeticOrigin{o.at("lat").get<double>(), o.at("lon").get<double>(), o.value("h", 0.0)};
+      spdlog::info("export: using the geodetic origin stored in {}", trajectory_path.string());
+    }
+    mission.flights.max_speed_mps = trajectory_json.value("max_speed_mps", mission.flights.max_speed_mps);
+    mission.flights.waypoint_hold_s = trajectory_json.value("waypoint_hold_s", mission.flights.waypoint_hold_s);
+    if (trajectory_json.contains("geofence_enu")) {
+      const auto& g = trajectory_json.at("geofence_enu");
+      const std::string where = "export: " + trajectory_path.string() + ": geofence_enu";
+      if (!g.is_object()) throw InputError(where + ": expected an object {\"min\": [x, y, z], \"max\": [x, y, z]}");
+      geofence = Box3d(vec3_at(g, "min", where), vec3_at(g, "max", where));
+    }
+    camera = camera_from(trajectory_json, trajectory_path);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("export: " + trajectory_path.string() + ": unexpected content (" + e.what() +
+                     "); re-run `reconplan plan` to write a fresh trajectory.json");
   }
   const fs::path out_dir = options.output_dir.empty() ? plan_dir / "export" : fs::path(options.output_dir);
-  const MissionSummary summary = write_missions(views, trajectory, camera_from(trajectory_json), mission.mission,
-                                                mission.flights, geofence, out_dir);
+  const MissionSummary summary =
+      write_missions(views, trajectory, camera, mission.mission, mission.flights, geofence, out_dir);
   spdlog::info("export: {} flights, {} images, {:.0f} m, {:.1f} min -> {} files in {}", trajectory.flights.size(),
                trajectory.images, trajectory.distance_m, trajectory.duration_s / 60.0, summary.files.size(),
                out_dir.string());

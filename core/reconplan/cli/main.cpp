@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <ios>
 #include <iostream>
+#include <filesystem>
 #include <memory>
+#include <new>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -21,7 +24,12 @@ std::vector<CommandInfo>& command_table() {
 }  // namespace reconplan::cli
 
 namespace {
-void on_interrupt(int) { reconplan::Termination::request_cancel(); }
+// Exit codes: 0 success, 1 a failure (disk full, device error, an interrupted run: 130/143),
+// 2 a usage or input error the user can fix (bad option, config, input file, plugin), 3 an
+// internal error (a bug). A crash shows as a signal, never as one of these.
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitInternal = 3;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,21 +58,49 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints the help or the usage error
+    return code == 0 ? 0 : kExitUsage;
   }
   spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
-  std::signal(SIGINT, on_interrupt);
+  Termination::install_signal_handlers();
 
   try {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();
     }
+  } catch (const Interrupted& e) {
+    spdlog::error("{}", e.what());
+    return e.exit_code();
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return kExitUsage;
+  } catch (const InputError& e) {
+    spdlog::error("{}", e.what());
+    return kExitUsage;
+  } catch (const PluginError& e) {
+    spdlog::error("{}", e.what());
+    return kExitUsage;
   } catch (const Error& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    spdlog::error("out of memory: the input or the configured problem is too large for this machine "
+                  "(reduce sampling or initial_views counts, or crop the input)");
+    return kExitFailure;
+  } catch (const std::ios_base::failure& e) {
+    // A stream read the checks before it did not foresee (a directory or device given as a file).
+    spdlog::error("read error: {} (is an input path a directory or an unreadable file?)", e.what());
+    return kExitUsage;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Paths the checks before a write did not foresee (a race, a full or read-only disk).
+    spdlog::error("file system error: {}", e.what());
+    return kExitFailure;
   } catch (const std::exception& e) {
     spdlog::error("internal error: {} (please report this with the command line)", e.what());
-    return 3;
+    return kExitInternal;
+  } catch (...) {
+    spdlog::error("internal error: an unknown exception (please report this with the command line)");
+    return kExitInternal;
   }
   return 0;
 }

@@ -23,6 +23,7 @@
 #include "reconplan/proxy/proxy_evaluation.h"
 #include "reconplan/scene/scene_presets.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/text_file.h"
 
 namespace reconplan::cli {
 namespace {
@@ -47,6 +48,8 @@ std::string lower(std::string s) {
 
 /// A PLY with faces is a mesh, one without is a point cloud.
 bool ply_has_faces(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a directory, not a PLY file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the file");
   std::string line;
@@ -76,11 +79,7 @@ proxy::ProxySource source_of(const ProxyCommandOptions& o) {
   return proxy::ProxySource::Dsm;  // GeoTIFF and every other raster format GDAL reads
 }
 
-void write_json(const std::filesystem::path& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path.string() + ": cannot write");
-  out << j.dump(2) << "\n";
-}
+void write_json(const std::filesystem::path& path, const nlohmann::json& j) { write_json_file(path, j); }
 
 int run_proxy(const ProxyCommandOptions& o) {
   if (o.input.empty() == o.preset.empty()) throw ConfigError("reconplan proxy: give either --input FILE or --preset NAME");

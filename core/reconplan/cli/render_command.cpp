@@ -21,6 +21,7 @@
 #include "reconplan/pipeline/camera_section.h"
 #include "reconplan/scene/scene_config.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/text_file.h"
 #include "reconplan/util/progress.h"
 
 namespace reconplan::cli {
@@ -85,7 +86,7 @@ int run_render(RenderCommandOptions o) {
       {"texture", {{"base_period_m", o.render.texture.base_period_m}, {"octaves", o.render.texture.octaves},
                    {"persistence", o.render.texture.persistence}, {"seed", o.render.texture.seed}}},
       {"backend", caster->backend->description()}};
-  std::ofstream(out / "render.json") << info.dump(2) << '\n';
+  write_json_file(out / "render.json", info);
   std::printf("rendered %zu images in %.1f s into %s (COLMAP model in %s)\n", last - o.first, seconds,
               (out / "images").string().c_str(), (out / "sparse").string().c_str());
   return 0;

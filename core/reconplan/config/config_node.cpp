@@ -44,19 +44,61 @@ SourceLocation location_of(const YAML::Mark& mark, const std::string& source) {
   return SourceLocation{source, mark.line + 1, mark.column + 1};
 }
 
-ConfigNode convert(const YAML::Node& node, const std::string& source) {
+// Limits of a config document. yaml-cpp keeps an alias (*a) as a reference to its anchor, so a
+// "billion laughs" document is small to parse but exponential to convert; real configs have a
+// few hundred nodes and a nesting depth below 10.
+constexpr std::size_t kMaxConfigNodes = 100000;
+constexpr int kMaxConfigDepth = 64;
+
+struct ConversionBudget {
+  std::size_t nodes = 0;
+  std::string_view text;  ///< the document, for the quote check below
+};
+
+// yaml-cpp 0.7 accepts a quoted scalar whose closing quote is missing when a newline follows
+// (`name: "abc` at the end of a file reads as "abc "), so the rest of the file silently becomes
+// text. Checks, from the opening quote at `offset`, that the scalar is closed.
+bool quote_is_closed(std::string_view text, std::size_t offset) {
+  if (offset >= text.size()) return true;  // no source position: nothing to check
+  const char quote = text[offset];
+  if (quote != '"' && quote != '\'') return true;  // a block scalar (| or >)
+  for (std::size_t i = offset + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escape: the next character never closes
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' inside single quotes is one quote
+      } else {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+ConfigNode convert(const YAML::Node& node, const std::string& source, ConversionBudget& budget, int depth = 0) {
   const SourceLocation where = location_of(node.Mark(), source);
+  if (++budget.nodes > kMaxConfigNodes) {
+    fail_at(where, "config: more than " + std::to_string(kMaxConfigNodes) +
+                       " values (aliases expanding into each other?); a reconplan config is much smaller");
+  }
+  if (depth > kMaxConfigDepth) {
+    fail_at(where, "config: nested deeper than " + std::to_string(kMaxConfigDepth) + " levels");
+  }
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
       return ConfigNode::null(where);
     case YAML::NodeType::Scalar:
       // yaml-cpp tags plain scalars "?" and quoted or block scalars "!".
-      return node.Tag() == "!" ? ConfigNode::quoted_scalar(node.Scalar(), where)
-                               : ConfigNode::scalar(node.Scalar(), where);
+      if (node.Tag() != "!") return ConfigNode::scalar(node.Scalar(), where);
+      if (node.Mark().pos >= 0 && !quote_is_closed(budget.text, static_cast<std::size_t>(node.Mark().pos))) {
+        fail_at(where, "YAML syntax error: the quote opened here is never closed (add the closing quote)");
+      }
+      return ConfigNode::quoted_scalar(node.Scalar(), where);
     case YAML::NodeType::Sequence: {
       std::vector<ConfigNode> items;
-      for (const auto& item : node) items.push_back(convert(item, source));
+      for (const auto& item : node) items.push_back(convert(item, source, budget, depth + 1));
       return ConfigNode::sequence(std::move(items), where);
     }
     case YAML::NodeType::Map: {
@@ -71,7 +113,7 @@ ConfigNode convert(const YAML::Node& node, const std::string& source) {
           fail_at(key_where, "config: duplicate key '" + key + "', first given at " +
                                  map.key_location(key).str() + " (remove one of them)");
         }
-        ConfigNode value = convert(entry.second, source);
+        ConfigNode value = convert(entry.second, source, budget, depth + 1);
         // yaml-cpp places an empty value (`key:`) at the start of the next line: point at the key.
         if (value.is_null()) value = ConfigNode::null(key_where);
         map.set(key, std::move(value), key_where);
@@ -92,7 +134,9 @@ ConfigNode parse_text(const std::string& text, const std::string& source_name) {
   } catch (const YAML::Exception& e) {
     fail_at(location_of(e.mark, source_name), std::string("YAML error: ") + e.what());
   }
-  return convert(root, source_name);
+  ConversionBudget budget;
+  budget.text = text;
+  return convert(root, source_name, budget);
 }
 
 // Appends `node` to the emitter; quoted scalars stay quoted so that they read back as strings.
@@ -499,7 +543,8 @@ void write_resolved_config(const ConfigNode& root, const std::filesystem::path& 
   out << ".\n# Every default is spelled out; `reconplan plan -c " << file.filename().string()
       << "` reproduces the run.\n";
   out << root.to_yaml();
-  if (!out) throw InputError(file.string() + ": writing the resolved config failed (disk full?)");
+  out.close();  // a small file reaches the disk only here: a full disk shows now or never
+  if (!out) throw Error(file.string() + ": writing the resolved config failed (disk full?)");
 }
 
 }  // namespace reconplan

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -42,6 +43,9 @@ std::string lower_extension(const std::filesystem::path& path) {
 }
 
 std::string read_file(const std::filesystem::path& path) {
+  // A directory opens as a stream on Linux and then fails deep inside the stream buffer.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, 0, "is a directory, not a file (name the file itself)");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, 0, "cannot open file for reading (" + std::string(std::strerror(errno)) + ")");
   std::string data;
@@ -106,6 +110,23 @@ bool parse_number(std::string_view token, T& value) {
 
 std::string quoted(std::string_view token) { return "'" + std::string(token) + "'"; }
 
+// Coordinates beyond this are no place on Earth in any projected or local frame (UTM northings
+// stay below 1e7 m): such a vertex is a corrupt value or an outlier, and one of them would turn
+// every bounding box, grid and airspace built from the file into nonsense.
+constexpr double kMaxCoordinateM = 1e8;
+
+/// Empty if the vertex is usable, else what is wrong with it.
+std::string vertex_problem(double x, double y, double z) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return "has a non-finite coordinate";
+  if (std::max({std::abs(x), std::abs(y), std::abs(z)}) > kMaxCoordinateM) {
+    char text[160];
+    std::snprintf(text, sizeof text, "has a coordinate beyond +-1e8 m (%g, %g, %g): a corrupt value or outlier; "
+                  "remove it or fix the file's units", x, y, z);
+    return text;
+  }
+  return {};
+}
+
 Color color_from_unit(double r, double g, double b) {
   const auto channel = [](double v) {
     return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
@@ -166,9 +187,11 @@ TriangleMesh read_obj(const std::filesystem::path& path) {
           fail(path, line, "vertex coordinate " + quoted(tokens[k + 1]) + " is not a number");
         }
       }
+      if (std::string problem = vertex_problem(values[0], values[1], values[2]); !problem.empty()) {
+        fail(path, line, "vertex " + problem);
+      }
       const Vec3f position(static_cast<float>(values[0]), static_cast<float>(values[1]),
                            static_cast<float>(values[2]));
-      if (!position.allFinite()) fail(path, line, "vertex has a non-finite coordinate");
       mesh.vertices.push_back(position);
       if (tokens.size() == 7) colors.push_back(color_from_unit(values[3], values[4], values[5]));
     } else if (tokens[0] == "f") {
@@ -250,7 +273,9 @@ TriangleMesh read_off(const std::filesystem::path& path) {
       !parse_number(counts[1], num_faces) || num_vertices < 0 || num_faces < 0) {
     fail(path, counts_line, "expected 'vertices faces edges' counts");
   }
-  if (static_cast<std::size_t>(num_vertices + num_faces) > lines.size() - next) {
+  // Compared one by one first: the sum of two huge counts would overflow.
+  const auto lines_left = static_cast<long long>(lines.size() - next);
+  if (num_vertices > lines_left || num_faces > lines_left || num_vertices + num_faces > lines_left) {
     fail(path, lines.back().number,
          "file ends early: the header announces " + std::to_string(num_vertices) +
              " vertices and " + std::to_string(num_faces) + " faces");
@@ -269,8 +294,10 @@ TriangleMesh read_off(const std::filesystem::path& path) {
         fail(path, line.number, "vertex value " + quoted(line.tokens[k]) + " is not a number");
       }
     }
+    if (std::string problem = vertex_problem(v[0], v[1], v[2]); !problem.empty()) {
+      fail(path, line.number, "vertex " + problem);
+    }
     const Vec3f position(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
-    if (!position.allFinite()) fail(path, line.number, "vertex has a non-finite coordinate");
     mesh.vertices.push_back(position);
     if (colored) {
       // COFF colours are integers 0..255 or floats 0..1.
@@ -309,6 +336,13 @@ TriangleMesh read_off(const std::filesystem::path& path) {
     for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
       mesh.triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
     }
+  }
+  // Lines left over mean the header's counts are wrong: vertices would have been read as faces
+  // or the other way round, and the mesh would be silently different from the file.
+  if (next < lines.size()) {
+    fail(path, lines[next].number,
+         "more data than the header announces (" + std::to_string(num_vertices) + " vertices and " +
+             std::to_string(num_faces) + " faces); fix the counts on line " + std::to_string(counts_line));
   }
   return mesh;
 }
@@ -571,6 +605,9 @@ template <class Source, class OnRow>
 void read_ply_body(const std::filesystem::path& path, const PlyHeader& header, Source& source,
                    OnRow&& on_row) {
   for (const PlyElement& element : header.elements) {
+    // An element without properties has no data; looping over its (possibly huge) count would
+    // only spin.
+    if (element.properties.empty()) continue;
     const std::size_t min_size = header.format == PlyFormat::Ascii ? 2 : element.min_binary_size();
     if (element.count > 0 && min_size > 0 && element.count > source.bytes_left() / min_size) {
       fail(path, source.line(),
@@ -690,17 +727,22 @@ PlyData read_ply(const std::filesystem::path& path) {
   const PlyElement* face_element = face_it == header.elements.end() ? nullptr : &*face_it;
   PlyData out;
   const std::size_t num_vertices = vertex_it->count;
+  if (num_vertices > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    fail(path, 0, "the 'vertex' element announces " + std::to_string(num_vertices) +
+                      " vertices, more than reconplan can index (2^31 - 1); split the file");
+  }
   if (layout.value >= 0) out.value_name = vertex_it->properties[layout.value].name;
   std::vector<int> polygon;
   const auto on_row = [&](const PlyElement& element, std::uint64_t entry, const PlyRow& row,
                           std::size_t line) {
     if (&element == vertex_element) {
+      if (std::string problem = vertex_problem(row.scalars[layout.x], row.scalars[layout.y], row.scalars[layout.z]);
+          !problem.empty()) {
+        fail(path, line, "vertex " + std::to_string(entry) + " " + problem);
+      }
       const Vec3f position(static_cast<float>(row.scalars[layout.x]),
                            static_cast<float>(row.scalars[layout.y]),
                            static_cast<float>(row.scalars[layout.z]));
-      if (!position.allFinite()) {
-        fail(path, line, "vertex " + std::to_string(entry) + " has a non-finite coordinate");
-      }
       out.mesh.vertices.push_back(position);
       if (layout.nx >= 0) {
         out.normals.emplace_back(static_cast<float>(row.scalars[layout.nx]),

@@ -54,6 +54,16 @@ ViewPose make_view(const std::array<double, 5>& v, const std::string& source, st
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (!std::isfinite(v[k])) fail(source, line, where + kColumns[k] + " is not finite");
   }
+  // Positions this far out are no place on Earth in a local or projected frame, and they overflow
+  // the single-precision geometry of the ray tracers (Embree asserts on them).
+  constexpr double kMaxCoordinateM = 1e8;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (std::abs(v[k]) > kMaxCoordinateM) {
+      std::ostringstream s;
+      s << where << kColumns[k] << " = " << v[k] << " is beyond +-1e8 m (views are in local ENU metres)";
+      fail(source, line, s.str());
+    }
+  }
   if (v[4] < -90.0 || v[4] > 90.0) {
     std::ostringstream s;
     s << where << "pitch_deg " << v[4] << " is outside [-90, 90] (-90 = nadir, 0 = horizon)";
@@ -225,6 +235,8 @@ std::vector<ViewPose> read_views(const std::filesystem::path& path) {
   if (ext != ".csv" && ext != ".json") {
     fail(path.string(), 0, "unknown view file format '" + ext + "' (use .csv or .json)");
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path.string(), 0, "is a directory, not a view file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path.string(), 0, "cannot open the view file for reading");
   return ext == ".csv" ? read_views_csv(in, path.string()) : read_views_json(in, path.string());

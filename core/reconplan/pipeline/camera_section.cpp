@@ -1,5 +1,9 @@
 #include "reconplan/pipeline/camera_section.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -8,11 +12,13 @@ ParameterSchema camera_schema() {
   ParameterSchema s;
   s.text("preset", "sony-nex7").one_of(camera_preset_names()).describe("camera preset the fields below modify");
   // 0 keeps the preset's value: the schema cannot express "optional" for numbers otherwise.
-  s.real("sensor_width_mm", 0.0).min(0.0).with_unit("mm").describe("sensor width (0: preset)");
-  s.real("sensor_height_mm", 0.0).min(0.0).with_unit("mm").describe("sensor height (0: preset)");
-  s.real("focal_length_mm", 0.0).min(0.0).with_unit("mm").describe("focal length (0: preset)");
-  s.integer("width_px", 0).min(0).with_unit("px").describe("image width (0: preset)");
-  s.integer("height_px", 0).min(0).with_unit("px").describe("image height (0: preset)");
+  // The upper bounds are physical: medium format sensors are 44-54 mm wide, and no drone
+  // camera has a 2 m lens or a 100000 px wide image. A value beyond them is a unit mistake.
+  s.real("sensor_width_mm", 0.0).range(0.0, 100.0).with_unit("mm").describe("sensor width (0: preset)");
+  s.real("sensor_height_mm", 0.0).range(0.0, 100.0).with_unit("mm").describe("sensor height (0: preset)");
+  s.real("focal_length_mm", 0.0).range(0.0, 2000.0).with_unit("mm").describe("focal length (0: preset)");
+  s.integer("width_px", 0).range(0, 100000).with_unit("px").describe("image width (0: preset)");
+  s.integer("height_px", 0).range(0, 100000).with_unit("px").describe("image height (0: preset)");
   return s;
 }
 
@@ -37,6 +43,19 @@ Camera camera_from_parameters(const ParameterSet& params) {
     camera.check();
   } catch (const Error& e) {
     params.fail("preset", e.what());
+  }
+  // reconplan models a rectilinear (pinhole) camera; beyond about 150 degrees a lens is a fisheye
+  // and the model's footprints and visibility are meaningless.
+  constexpr double kMaxFieldOfViewDeg = 150.0;
+  const double fov_deg = 2.0 * std::atan(0.5 * std::max(camera.sensor_width_mm, camera.sensor_height_mm) /
+                                         camera.focal_length_mm) * 180.0 / 3.14159265358979323846;
+  if (fov_deg > kMaxFieldOfViewDeg) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "the field of view is %.1f degrees (sensor %.3g x %.3g mm, focal length %.3g mm), beyond the %.0f "
+                  "degrees of a rectilinear lens: check the units (focal_length_mm and sensor sizes are millimetres)",
+                  fov_deg, camera.sensor_width_mm, camera.sensor_height_mm, camera.focal_length_mm, kMaxFieldOfViewDeg);
+    params.fail(params.was_given("focal_length_mm") ? "focal_length_mm" : "sensor_width_mm", text);
   }
   return camera;
 }

@@ -41,6 +41,25 @@ const ConfigNode& section_or_null(const ConfigNode& root, const std::string& key
   return node ? *node : null_node;
 }
 
+// Safety settings that would otherwise be silently ignored or silently overridden.
+void check_safety_settings(const ParameterSet& airspace, const ParameterSet& initial_views) {
+  const bool height_map = airspace.get_string("model") == "height_map";
+  if (!height_map && !airspace.get_string("geofence_file").empty()) {
+    airspace.fail("geofence_file", "geofence_file is honoured by the height_map airspace only, and model is '" +
+                                       airspace.get_string("model") +
+                                       "': set airspace.model: height_map, or remove geofence_file");
+  }
+  // The views of the initial network fly at altitude_m above the proxy's ground; above the
+  // ceiling every one of them would be pushed down (or dropped) without the user knowing why.
+  const double ceiling = airspace.get_real("ceiling_above_ground_m");
+  const double altitude = initial_views.get_real("altitude_m");
+  if (initial_views.get_real("target_gsd_m") == 0.0 && altitude > ceiling) {
+    initial_views.fail("altitude_m", "altitude_m (" + std::to_string(altitude) +
+                                         " m) is above the airspace ceiling (airspace.ceiling_above_ground_m = " +
+                                         std::to_string(ceiling) + " m): lower altitude_m or raise the ceiling");
+  }
+}
+
 }  // namespace
 
 void validate_plan_config(const ConfigNode& root, const PluginRegistry& registry) {
@@ -68,8 +87,10 @@ void validate_plan_config(const ConfigNode& root, const PluginRegistry& registry
   bind_parameters(camera_schema(), section_or_null(root, "camera"), "camera");
   bind_parameters(sampling_schema(), section_or_null(root, "sampling"), "sampling");
   bind_parameters(engine_schema(), section_or_null(root, "engine"), "engine");
-  bind_parameters(plan_airspace_schema(), section_or_null(root, "airspace"), "airspace");
-  bind_parameters(initial_views_schema(), section_or_null(root, "initial_views"), "initial_views");
+  const ParameterSet airspace = bind_parameters(plan_airspace_schema(), section_or_null(root, "airspace"), "airspace");
+  const ParameterSet initial_views =
+      bind_parameters(initial_views_schema(), section_or_null(root, "initial_views"), "initial_views");
+  check_safety_settings(airspace, initial_views);
   TrajectoryOptions::from_config(section_or_null(root, "trajectory"));
   FlightOptions::from_config(section_or_null(root, "flights"));
   MissionOptions::from_config(section_or_null(root, "mission"));

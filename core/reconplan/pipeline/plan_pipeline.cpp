@@ -3,6 +3,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
@@ -15,6 +16,7 @@
 #include "reconplan/optimize/optimizer.h"
 #include "reconplan/pipeline/backend_selection.h"
 #include "reconplan/pipeline/camera_section.h"
+#include "reconplan/pipeline/output_directory.h"
 #include "reconplan/pipeline/plan_config.h"
 #include "reconplan/pipeline/planning_surface.h"
 #include "reconplan/pipeline/stage_timer.h"
@@ -28,6 +30,8 @@
 #include "reconplan/trajectory/home.h"
 #include "reconplan/trajectory/trajectory.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
+#include "reconplan/util/text_file.h"
 #include "reconplan/version.h"
 
 namespace reconplan {
@@ -52,12 +56,14 @@ std::filesystem::path output_dir_of(const ConfigNode& root, const PlanRunOptions
   return node ? std::filesystem::path(node->text()) : std::filesystem::path("out/default");
 }
 
-void create_output_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("cannot create the output directory '" + dir.string() + "': " + ec.message() +
-                     " (set output_dir in the config or pass -o DIR)");
+/// Replaces the prefix `from` by `to` in every string of `json` that starts with it: the summary
+/// names the files where they end up, not in the staging directory they were written to.
+void rebase_paths(nlohmann::json& json, const std::string& from, const std::string& to) {
+  if (json.is_string()) {
+    const std::string& text = json.get_ref<const std::string&>();
+    if (text.compare(0, from.size(), from) == 0) json = to + text.substr(from.size());
+  } else if (json.is_structured()) {
+    for (auto& item : json) rebase_paths(item, from, to);
   }
 }
 
@@ -68,7 +74,7 @@ nlohmann::json figures_json(const EngineFigures& figures, float h_max) {
 
 /// objective.csv and objective.svg: the objective over the optimizer's iterations.
 nlohmann::json write_objective_history(const std::filesystem::path& dir, const OptimizationResult& result) {
-  std::ofstream csv(dir / "objective.csv");
+  std::ostringstream csv;
   csv << "iteration,elapsed_s,objective,num_unseen,fraction_h_ge_hmax\n";
   LineSeries series{"objective", {}, {}, false};
   for (const auto& r : result.history) {
@@ -77,6 +83,7 @@ nlohmann::json write_objective_history(const std::filesystem::path& dir, const O
     series.x.push_back(static_cast<double>(r.iteration));
     series.y.push_back(r.objective);
   }
+  write_text_file(dir / "objective.csv", csv.str());
   nlohmann::json files = {{"objective_csv", (dir / "objective.csv").string()}};
   if (!series.x.empty()) {
     write_line_plot_svg(dir / "objective.svg", LinePlot{"Objective over iterations", "iteration", "O", true, {series}});
@@ -85,24 +92,11 @@ nlohmann::json write_objective_history(const std::filesystem::path& dir, const O
   return files;
 }
 
-}  // namespace
-
-PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
-  std::vector<std::filesystem::path> paths = options.plugin_paths;
-  for (auto& p : plugin_search_paths(root)) paths.push_back(std::move(p));
-  const PluginRegistry registry = PluginRegistry::discover(paths);
-  validate_plan_config(root, registry);
-
+/// The stages, writing into `out` (the staging directory) and recording into `summary`.
+void run_stages(const ConfigNode& root, const PluginRegistry& registry, const std::filesystem::path& out,
+                const PlanRunOptions& options, nlohmann::json& summary) {
   const std::uint64_t seed = root.find("seed") ? static_cast<std::uint64_t>(root.at("seed").as_int()) : 1;
-  PlanOutcome outcome;
-  outcome.output_dir = output_dir_of(root, options);
-  const std::filesystem::path& out = outcome.output_dir;
-  create_output_dir(out);
   write_resolved_config(root, out / "config.yaml", options.config_origin);
-
-  nlohmann::json& summary = outcome.summary;
-  summary = {{"version", kVersion}, {"config", root.to_json()}, {"output_dir", out.string()},
-             {"stages", nlohmann::json::object()}, {"results", nlohmann::json::object()}};
   nlohmann::json& files = summary["outputs"];
   files["config"] = (out / "config.yaml").string();
   StageTimer stages(summary);
@@ -157,7 +151,9 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     // Samples go on what a camera can see; the whole closed proxy still occludes (see
     // planning_surface.h). Only height-map proxies carry the artificial bottom and skirt faces.
     TriangleMesh surface = planning_surface(proxy, proxy_opts);
-    session = make_engine_session(std::move(surface), camera, sampling, engine, std::move(heuristic), std::move(backend));
+    session = call_plugin(plugin_label(section(root, "backend"), "backend"), [&] {
+      return make_engine_session(std::move(surface), camera, sampling, engine, std::move(heuristic), std::move(backend));
+    });
     return session->describe();
   });
   Backend& backend = *session->backend;
@@ -173,7 +169,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
                        "against airspace.ceiling_above_ground_m and the scene)");
     }
     views = network.views;
-    backend.set_views(views);
+    call_plugin(plugin_label(section(root, "backend"), "backend"), [&] { backend.set_views(views); });
     write_views(out / "initial_views.csv", views);
     files["initial_views"] = (out / "initial_views.csv").string();
     nlohmann::json result{{"views", views.size()}, {"moved_into_airspace", network.moved}, {"dropped", network.dropped}};
@@ -188,6 +184,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     stages.skip("optimize", "no optimizer configured (optimizer: none)");
   } else {
     stages.run("optimize", [&] {
+      const std::string who = plugin_label(*optimizer_section, "optimizer");
       auto optimizer = registry.create_from_config<Optimizer>(*optimizer_section, "optimizer");
       OptimizationProblem problem;
       problem.backend = &backend;
@@ -199,8 +196,11 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
       problem.samples = &session->samples;
       problem.seed = seed;
       problem.threads = session->options.threads;
-      optimizer->setup(problem);
-      OptimizationResult result = optimizer->solve(Termination());
+      // The backend and heuristic plugins run inside the optimizer's calls.
+      OptimizationResult result = call_plugin(who + " (or the backend it drives)", [&] {
+        optimizer->setup(problem);
+        return optimizer->solve(Termination());
+      });
       for (const ViewPose& v : result.views) {
         if (!airspace->is_safe(v.position)) {
           throw Error("optimizer returned a view outside the safe airspace at (" + std::to_string(v.position.x()) +
@@ -239,21 +239,24 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     const Vec3d home = resolve_home(flight_options, airspace.get());
     TourResult tour;
     stages.run("tour", [&] {
+      const std::string who = plugin_label(*tour_section, "tour");
       auto solver = registry.create_from_config<TourSolver>(*tour_section, "tour");
       TourProblem problem;
       for (const ViewPose& v : views) problem.stops.push_back(v.position);
       problem.home = home;
       problem.airspace = airspace.get();
       problem.seed = seed;
-      solver->setup(problem);
-      tour = solver->solve(Termination());
+      tour = call_plugin(who, [&] {
+        solver->setup(problem);
+        return solver->solve(Termination());
+      });
       return nlohmann::json{{"length_m", tour.length_m}, {"rerouted_legs", tour.rerouted_legs},
                             {"home", {home.x(), home.y(), home.z()}}, {"details", tour.details}};
     });
     Trajectory trajectory;
     stages.run("trajectory", [&] {
       trajectory = plan_trajectory(views, tour, airspace.get(), home, trajectory_options, flight_options);
-      std::ofstream(out / "trajectory.json") << trajectory_to_json(trajectory).dump(1) << '\n';
+      write_json_file(out / "trajectory.json", trajectory_to_json(trajectory), 1);
       files["trajectory"] = (out / "trajectory.json").string();
       nlohmann::json flights = nlohmann::json::array();
       for (const Flight& f : trajectory.flights) {
@@ -277,9 +280,50 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
 
   files["summary"] = (out / "summary.json").string();
   summary["total_seconds"] = stages.total_seconds();
-  std::ofstream summary_file(out / "summary.json");
-  summary_file << summary.dump(2) << '\n';
-  if (!summary_file) throw InputError("cannot write '" + (out / "summary.json").string() + "' (disk full?)");
+  // A stop requested during the last stage (the optimizer returned early) still makes the plan partial.
+  Termination::throw_if_cancelled("during the last stage");
+}
+
+}  // namespace
+
+PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
+  std::vector<std::filesystem::path> paths = options.plugin_paths;
+  for (auto& p : plugin_search_paths(root)) paths.push_back(std::move(p));
+  const PluginRegistry registry = PluginRegistry::discover(paths);
+  for (const auto& problem : registry.problems()) spdlog::warn("plugin discovery: {}", problem);
+  validate_plan_config(root, registry);
+
+  PlanOutcome outcome;
+  StagedOutputDirectory output(output_dir_of(root, options));
+  outcome.output_dir = output.target();
+  nlohmann::json& summary = outcome.summary;
+  summary = {{"version", kVersion}, {"status", "running"}, {"config", root.to_json()},
+             {"output_dir", output.target().string()}, {"stages", nlohmann::json::object()},
+             {"results", nlohmann::json::object()}, {"outputs", nlohmann::json::object()}};
+  const std::string staging = output.staging().string();
+  try {
+    run_stages(root, registry, output.staging(), options, summary);
+  } catch (const Interrupted& e) {
+    // Keep what finished (the optimized views so far, ...), marked as partial: summary.json
+    // says so and the directory is <target>.partial, never the target itself.
+    const std::filesystem::path kept = output.partial();
+    summary["status"] = "interrupted";
+    summary["partial"] = true;
+    summary["interruption"] = e.what();
+    rebase_paths(summary, staging, kept.string());
+    write_json_file(output.staging() / "summary.json", summary);
+    const std::filesystem::path where = output.keep_partial();
+    throw Interrupted(std::string(e.what()) + "; what finished is in " + where.string() +
+                          " (summary.json: \"status\": \"interrupted\"); " +
+                          (std::filesystem::exists(output.target()) ? "the earlier output in " + output.target().string() +
+                                                                          " is unchanged"
+                                                                    : "rerun to complete the plan"),
+                      e.exit_code() - 128);
+  }
+  summary["status"] = "complete";
+  rebase_paths(summary, staging, output.target().string());
+  write_json_file(output.staging() / "summary.json", summary);
+  output.commit();
   return outcome;
 }
 

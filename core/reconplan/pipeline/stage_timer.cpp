@@ -2,9 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include "reconplan/util/termination.h"
+
 namespace reconplan {
 
 void StageTimer::run(const std::string& name, const std::function<nlohmann::json()>& body) {
+  // The safe point of an interruption: between stages, with every earlier stage's files complete.
+  Termination::throw_if_cancelled("before the " + name + " stage");
   spdlog::info("stage {}: started", name);
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json result = body();

@@ -5,7 +5,9 @@ namespace reconplan {
 ParameterSchema initial_views_schema() {
   ParameterSchema s;
   s.text("pattern", "nadir_grid").one_of({"nadir_grid", "oblique_grid", "uniform"}).describe("initial camera network");
-  s.integer("count", 0).range(0, 1000000).describe("views of oblique_grid / uniform; 0: as many as the nadir grid");
+  // 20000 views are 11 hours of flight at one image per 2 s, far beyond any survey the method
+  // plans; the engine's per-view work grows faster than linearly, so a million views never finished.
+  s.integer("count", 0).range(0, 20000).describe("views of oblique_grid / uniform; 0: as many as the nadir grid");
   s.real("altitude_m", 25.0).range(0.1, 10000.0).with_unit("m").describe("altitude above the proxy's ground");
   s.real("target_gsd_m", 0.0).range(0.0, 10.0).with_unit("m").describe("> 0: fly at the altitude of this nadir GSD");
   s.real("forward_overlap", 0.8).range(0.0, 0.99).describe("nadir grid overlap along the flight lines");

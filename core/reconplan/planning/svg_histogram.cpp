@@ -101,6 +101,7 @@ void write_histogram_svg(const std::filesystem::path& path, std::span<const floa
   std::ofstream out(path);
   if (!out) throw InputError("cannot write " + path.string() + ": check that the directory exists and is writable");
   out << histogram_svg(values, plot);
+  out.close();  // a small file reaches the disk only here
   if (!out) throw InputError("writing " + path.string() + " failed (disk full?)");
 }
 

@@ -125,6 +125,7 @@ void write_line_plot_svg(const std::filesystem::path& path, const LinePlot& plot
   std::ofstream out(path);
   if (!out) throw InputError("cannot write plot '" + path.string() + "' (check that the directory exists and is writable)");
   out << line_plot_svg(plot);
+  out.close();  // a small file reaches the disk only here
   if (!out) throw InputError("failed writing plot '" + path.string() + "' (disk full?)");
 }
 

@@ -116,6 +116,8 @@ static std::pair<PluginInfo, std::shared_ptr<void>> load_plugin_library(const st
     info.schema = manifest->schema();
   } catch (const std::exception& e) {
     fail(path, std::string("schema() threw: ") + e.what(), "fix the plugin's schema() function");
+  } catch (...) {
+    fail(path, "schema() threw an exception that is not a std::exception", "fix the plugin's schema() function");
   }
   return {std::move(info), std::static_pointer_cast<void>(loaded)};
 }
@@ -265,6 +267,13 @@ const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& name)
 
 const PluginInfo& PluginRegistry::get(PluginKind kind, const std::string& name) const {
   if (const PluginInfo* info = find(kind, name)) return *info;
+  // The library that should provide it was found but failed to load: that is the error to show.
+  const std::string expected_file = std::string(kFilePrefix) + plugin_kind_name(kind) + "_" + name + kFileSuffix;
+  for (const std::string& problem : problems_) {
+    if (problem.find(expected_file) != std::string::npos) {
+      throw PluginError(std::string(plugin_kind_name(kind)) + " plugin '" + name + "' is not available: " + problem);
+    }
+  }
   const std::vector<std::string> available = names(kind);
   const std::string near = nearest_match(name, available);
   std::string message = std::string("unknown ") + plugin_kind_name(kind) + " plugin '" + name + "' (";
@@ -272,9 +281,17 @@ const PluginInfo& PluginRegistry::get(PluginKind kind, const std::string& name) 
   message += available.empty() ? std::string("no ") + plugin_kind_name(kind) + " plugins were found"
                                : std::string("available: ") + join(available);
   message += "; searched: " + join_paths(searched_);
-  if (!problems_.empty()) message += "; " + std::to_string(problems_.size()) + " problem(s), see `reconplan plugins`";
+  // A library that failed to load may be the one meant to provide it (libfoo.so in plugins.paths):
+  // say which failed and why, not only how many.
+  for (std::size_t i = 0; i < problems_.size() && i < 3; ++i) message += "; " + problems_[i];
+  if (problems_.size() > 3) message += "; and " + std::to_string(problems_.size() - 3) + " more, see `reconplan plugins`";
   message += ")";
   throw PluginError(message);
+}
+
+std::string plugin_label(const ConfigNode& section_node, const std::string& section) {
+  const ConfigNode* name = section_node.is_map() ? section_node.find("plugin") : &section_node;
+  return name && name->is_scalar() ? section + " '" + name->text() + "'" : section;
 }
 
 std::shared_ptr<void> PluginRegistry::library_handle(PluginKind kind, const std::string& name) const {
@@ -289,9 +306,15 @@ void* PluginRegistry::create_raw(PluginKind kind, const std::string& name, const
     object = library->manifest->create(params);
   } catch (const Error&) {
     throw;  // ConfigError for inconsistent parameters, DeviceError, ...: already one clear line
+  } catch (const std::bad_alloc&) {
+    throw;
   } catch (const std::exception& e) {
-    throw PluginError(std::string(plugin_kind_name(kind)) + " '" + name + "': construction failed: " + e.what() +
-                      " (" + get(kind, name).library.string() + ")");
+    throw PluginFailure(std::string(plugin_kind_name(kind)) + " '" + name + "': construction failed: " + e.what() +
+                        " (" + get(kind, name).library.string() + ")");
+  } catch (...) {
+    throw PluginFailure(std::string(plugin_kind_name(kind)) + " '" + name +
+                        "': construction threw an exception that is not a std::exception (" +
+                        get(kind, name).library.string() + ")");
   }
   if (!object) {
     throw PluginError(std::string(plugin_kind_name(kind)) + " '" + name + "': the factory returned nothing (" +

@@ -5,11 +5,14 @@
 // are inspected. A library stays loaded as long as any object it created lives.
 #include <filesystem>
 #include <memory>
+#include <new>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "reconplan/config/config_node.h"
 #include "reconplan/plugin/plugin.h"
+#include "reconplan/util/error.h"
 
 namespace reconplan {
 
@@ -73,6 +76,29 @@ class PluginRegistry {
   std::vector<std::filesystem::path> searched_;
   std::vector<std::shared_ptr<void>> libraries_;  ///< one per entry of plugins_
 };
+
+/// Runs `call`, a call into plugin code, and turns anything it throws that is not a reconplan
+/// Error (a std::exception, an int, ...) into a PluginFailure naming `who` (e.g. "optimizer
+/// 'nelder_mead'"): a plugin may throw anything, and a non-std exception would otherwise end the
+/// process in std::terminate. std::bad_alloc passes as it is (out of memory, not a plugin bug).
+template <class Call>
+decltype(auto) call_plugin(const std::string& who, Call&& call) {
+  try {
+    return std::forward<Call>(call)();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PluginFailure(who + " failed: " + e.what() + " (a bug in the plugin; report it to its author)");
+  } catch (...) {
+    throw PluginFailure(who + " threw an exception that is not a std::exception (a bug in the plugin; report it "
+                              "to its author)");
+  }
+}
+
+/// "optimizer 'nelder_mead'": the plugin a config section names, for messages.
+std::string plugin_label(const ConfigNode& section_node, const std::string& section);
 
 /// The `plugins.paths` of a config (a list of directories or library files, or one string),
 /// relative paths resolved against the directory of the file that set them. Throws ConfigError

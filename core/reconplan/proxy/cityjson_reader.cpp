@@ -72,6 +72,8 @@ class Reader {
   }
 
   json parse() const {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path_, ec)) fail("is a directory, not a CityJSON file (name the .json file)");
     std::ifstream in(path_);
     if (!in) fail("cannot open the CityJSON file");
     json doc;

@@ -94,6 +94,8 @@ bool Geofence::allows_segment(const Vec2d& a, const Vec2d& b) const {
 
 Geofence read_geofence(const std::filesystem::path& path, const Georeference& georeference) {
   const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": is a directory, not a geofence file");
   std::ifstream in(path);
   if (!in) throw InputError(name + ": cannot open the geofence file");
   nlohmann::json doc;

@@ -7,6 +7,7 @@ Error::~Error() = default;
 ConfigError::~ConfigError() = default;
 InputError::~InputError() = default;
 PluginError::~PluginError() = default;
+PluginFailure::~PluginFailure() = default;
 DeviceError::~DeviceError() = default;
 
 }  // namespace reconplan

@@ -40,6 +40,14 @@ class PluginError : public Error {
   ~PluginError() override;
 };
 
+/// Code inside a plugin failed: it threw something other than a reconplan Error (a std::exception
+/// or any other type). what() names the plugin.
+class PluginFailure : public Error {
+ public:
+  using Error::Error;
+  ~PluginFailure() override;
+};
+
 /// A device (GPU) problem: no device, driver too old, out of memory.
 class DeviceError : public Error {
  public:

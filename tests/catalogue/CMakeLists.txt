@@ -1,0 +1,13 @@
+# The bad-input catalogue (catalogue.py): every case runs the real `reconplan` binary and checks
+# its exit code and its one error line. One CTest test per group, so that groups run in parallel
+# with `ctest -j`; the cases of a group run in parallel too.
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "catalogue tests: no python3, skipped")
+  return()
+endif()
+foreach(_group config output mesh cloud cityjson raster views trajectory plugin)
+  add_test(NAME "catalogue.${_group}"
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/catalogue.py" "$<TARGET_FILE:reconplan>" ${_group})
+  set_tests_properties("catalogue.${_group}" PROPERTIES TIMEOUT 300 LABELS catalogue)
+endforeach()

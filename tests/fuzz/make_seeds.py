@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora of the fuzz targets into DIR/<target>/: small valid inputs of every
+format a reader accepts (the fuzzer mutates from there), plus the repository's own test data
+(configs/*.yaml, tests/data/cityjson). Usage: make_seeds.py REPO_ROOT DIR"""
+import glob
+import os
+import shutil
+import struct
+import sys
+
+repo, out = sys.argv[1], sys.argv[2]
+
+
+def put(target, name, data):
+    os.makedirs(os.path.join(out, target), exist_ok=True)
+    with open(os.path.join(out, target, name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+CUBE_V = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
+CUBE_F = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7),
+          (2, 7, 6), (3, 0, 4), (3, 4, 7)]
+obj = "".join(f"v {x} {y} {z}\n" for x, y, z in CUBE_V) + "".join(f"f {a+1} {b+1} {c+1}\n" for a, b, c in CUBE_F)
+off = "OFF\n8 12 0\n" + "".join(f"{x} {y} {z}\n" for x, y, z in CUBE_V) + "".join(f"3 {a} {b} {c}\n" for a, b, c in CUBE_F)
+coff = "COFF\n8 12 0\n" + "".join(f"{x} {y} {z} 255 0 0 255\n" for x, y, z in CUBE_V) + \
+       "".join(f"3 {a} {b} {c}\n" for a, b, c in CUBE_F)
+head = ("element vertex 8\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+        "property uchar green\nproperty uchar blue\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n")
+ply_ascii = "ply\nformat ascii 1.0\ncomment seed\n" + head + "".join(f"{x} {y} {z} 10 20 30\n" for x, y, z in CUBE_V) + \
+            "".join(f"3 {a} {b} {c}\n" for a, b, c in CUBE_F)
+body_le = b"".join(struct.pack("<3f3B", x, y, z, 1, 2, 3) for x, y, z in CUBE_V) + \
+          b"".join(struct.pack("<B3i", 3, a, b, c) for a, b, c in CUBE_F)
+body_be = b"".join(struct.pack(">3f3B", x, y, z, 1, 2, 3) for x, y, z in CUBE_V) + \
+          b"".join(struct.pack(">B3i", 3, a, b, c) for a, b, c in CUBE_F)
+ply_le = b"ply\nformat binary_little_endian 1.0\n" + head.encode() + body_le
+ply_be = b"ply\nformat binary_big_endian 1.0\n" + head.encode() + body_be
+# fuzz_mesh: the first byte picks the extension (0 obj, 1 off, 2 ply)
+put("fuzz_mesh", "cube.obj", b"\x00" + obj.encode())
+put("fuzz_mesh", "cube.off", b"\x01" + off.encode())
+put("fuzz_mesh", "cube.coff", b"\x01" + coff.encode())
+put("fuzz_mesh", "cube_ascii.ply", b"\x02" + ply_ascii.encode())
+put("fuzz_mesh", "cube_le.ply", b"\x02" + ply_le)
+put("fuzz_mesh", "cube_be.ply", b"\x02" + ply_be)
+
+cloud_head = ("ply\nformat {}\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+              "property float nx\nproperty float ny\nproperty float nz\nproperty float quality\nend_header\n")
+pts = [(0, 0, 0), (1, 0, 0.5), (0, 1, 1), (1, 1, 2)]
+put("fuzz_point_cloud", "ascii.ply", cloud_head.format("ascii 1.0") + "".join(f"{x} {y} {z} 0 0 1 0.5\n" for x, y, z in pts))
+put("fuzz_point_cloud", "le.ply", cloud_head.format("binary_little_endian 1.0").encode() +
+    b"".join(struct.pack("<7f", x, y, z, 0, 0, 1, 0.5) for x, y, z in pts))
+
+csv = "# views\nx,y,z,yaw_deg,pitch_deg\n0,0,25,0,-90\n10.5,-3,30,45,-60\n"
+put("fuzz_views", "views.csv", b"\x01" + csv.encode())
+put("fuzz_views", "views.json", b"\x00" + b'{"views": [\n  {"x": 0, "y": 0, "z": 25, "yaw_deg": 0, "pitch_deg": -90},\n'
+    b'  {"x": 1e3, "y": -2.5, "z": 30, "yaw_deg": 90, "pitch_deg": -45}\n]}\n')
+
+for path in sorted(glob.glob(os.path.join(repo, "configs", "*.yaml"))):
+    shutil.copy(path, os.path.join(out, "fuzz_config") if os.path.isdir(os.path.join(out, "fuzz_config"))
+                else (os.makedirs(os.path.join(out, "fuzz_config")) or os.path.join(out, "fuzz_config")))
+put("fuzz_config", "anchors.yaml", "a: &a {x: 1, y: [1, 2]}\nb: *a\nc: 'quoted ''s'\nd: \"esc\\\"aped\"\ne: |\n  block\n")
+
+for path in sorted(glob.glob(os.path.join(repo, "tests", "data", "cityjson", "*.json"))):
+    os.makedirs(os.path.join(out, "fuzz_cityjson"), exist_ok=True)
+    shutil.copy(path, os.path.join(out, "fuzz_cityjson"))

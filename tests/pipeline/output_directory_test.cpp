@@ -1,0 +1,111 @@
+// The staged output directory (pipeline/output_directory.h): an earlier complete output survives
+// a failed or interrupted run, stale files do not survive a complete one, two runs cannot share a
+// directory, and user data is never replaced.
+#include "reconplan/pipeline/output_directory.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../io/temp_dir.h"
+#include "reconplan/util/error.h"
+
+namespace reconplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(StagedOutputDirectory, CommitReplacesTheEarlierRunAndDropsItsStaleFiles) {
+  const test::TempDir dir;
+  const fs::path out = dir / "plan";
+  {
+    StagedOutputDirectory first(out);
+    write(first.staging() / "summary.json", "{\"run\": 1}");
+    write(first.staging() / "trajectory.json", "{}");
+    EXPECT_FALSE(fs::exists(out)) << "nothing appears before the run is complete";
+    first.commit();
+  }
+  {
+    StagedOutputDirectory second(out);
+    write(second.staging() / "summary.json", "{\"run\": 2}");  // tour: none, no trajectory
+    EXPECT_EQ(read(out / "summary.json"), "{\"run\": 1}") << "the earlier output is intact meanwhile";
+    second.commit();
+  }
+  EXPECT_EQ(read(out / "summary.json"), "{\"run\": 2}");
+  EXPECT_FALSE(fs::exists(out / "trajectory.json")) << "a stale file of the earlier run survived";
+  EXPECT_FALSE(fs::exists(dir / ".plan.incomplete"));
+}
+
+TEST(StagedOutputDirectory, FailedRunLeavesTheEarlierOutputAndNoStaging) {
+  const test::TempDir dir;
+  const fs::path out = dir / "plan";
+  {
+    StagedOutputDirectory first(out);
+    write(first.staging() / "summary.json", "good");
+    first.commit();
+  }
+  {
+    StagedOutputDirectory failing(out);
+    write(failing.staging() / "config.yaml", "half");
+  }  // destroyed without commit: the run threw
+  EXPECT_EQ(read(out / "summary.json"), "good");
+  EXPECT_FALSE(fs::exists(out / "config.yaml"));
+  EXPECT_FALSE(fs::exists(dir / ".plan.incomplete"));
+}
+
+TEST(StagedOutputDirectory, InterruptedRunIsKeptBesideAsPartialAndARerunClearsIt) {
+  const test::TempDir dir;
+  const fs::path out = dir / "plan";
+  {
+    StagedOutputDirectory interrupted(out);
+    write(interrupted.staging() / "views.csv", "partial views");
+    EXPECT_EQ(interrupted.keep_partial(), dir / "plan.partial");
+  }
+  EXPECT_FALSE(fs::exists(out)) << "an interrupted run must not look complete";
+  EXPECT_EQ(read(dir / "plan.partial" / "views.csv"), "partial views");
+  {
+    StagedOutputDirectory rerun(out);
+    write(rerun.staging() / "summary.json", "complete");
+    rerun.commit();
+  }
+  EXPECT_EQ(read(out / "summary.json"), "complete");
+  EXPECT_FALSE(fs::exists(dir / "plan.partial"));
+}
+
+TEST(StagedOutputDirectory, SecondRunIntoTheSameDirectoryIsRefused) {
+  const test::TempDir dir;
+  StagedOutputDirectory first(dir / "plan");
+  try {
+    StagedOutputDirectory second(dir / "plan/");
+    FAIL() << "two runs share a directory";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("in use by another reconplan run"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StagedOutputDirectory, RefusesFilesAndDirectoriesThatAreNotReconplanOutputs) {
+  const test::TempDir dir;
+  write(dir / "file", "x");
+  EXPECT_THROW(StagedOutputDirectory(dir / "file"), InputError);
+  fs::create_directories(dir / "data");
+  write(dir / "data" / "survey.las", "the user's data");
+  try {
+    StagedOutputDirectory user_data(dir / "data");
+    FAIL() << "would replace the user's data";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no earlier reconplan output"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(dir / "data" / "survey.las"), "the user's data");
+  fs::create_directories(dir / "empty");
+  EXPECT_NO_THROW(StagedOutputDirectory(dir / "empty"));
+}
+
+}  // namespace
+}  // namespace reconplan
