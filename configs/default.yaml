@@ -52,7 +52,10 @@ initial_views:
 
 optimizer:
   plugin: simplex
-  max_time_s: 30              # keeps the default plan under a minute; 0 = until converged
+  # Until converged (town-small: about 800 view iterations, 15 s on 2 cores) or 5000 view
+  # iterations: no time limit, so the plan does not depend on how busy the machine is.
+  max_iterations: 5000
+  max_time_s: 0               # a wall-time limit (s) makes the result depend on machine load
 
 tour:
   plugin: two_opt

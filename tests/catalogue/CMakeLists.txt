@@ -11,3 +11,6 @@ foreach(_group config output mesh cloud cityjson raster views trajectory plugin)
            COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/catalogue.py" "$<TARGET_FILE:reconplan>" ${_group})
   set_tests_properties("catalogue.${_group}" PROPERTIES TIMEOUT 300 LABELS catalogue)
 endforeach()
+add_test(NAME catalogue.interrupt
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py" "$<TARGET_FILE:reconplan>")
+set_tests_properties(catalogue.interrupt PROPERTIES TIMEOUT 600 LABELS catalogue)
