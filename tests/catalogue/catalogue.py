@@ -42,9 +42,9 @@ config("top_level_list", "- 1\n- 2\n", "top level must be a map")
 config("top_level_scalar", "hello\n", "top level must be a map")
 config("unknown_section", "optimiser:\n  plugin: simplex\n", "did you mean 'optimizer'")
 config("unknown_key", "optimizer:\n  plugin: simplex\n  max_iteraton: 3\n", "max_iteraton")
-config("seed_text", "seed: abc\n", "seed")
+config("seed_text", "seed: abc\n", "c.yaml:1:7")
 config("seed_negative", "seed: -1\n", "seed")
-config("seed_list", "seed: [1, 2]\n", "seed")
+config("seed_list", "seed: [1, 2]\n", "c.yaml:1:7")
 config("output_dir_empty", 'output_dir: ""\n', "output_dir")
 config("output_dir_map", "output_dir: {a: 1}\n", "output_dir")
 config("base_missing", "base: nothing-here.yaml\n", "nothing-here.yaml")
@@ -64,7 +64,7 @@ config("unknown_optimizer", "optimizer: simplx\n", "simplex")
 config("unknown_tour", "tour:\n  plugin: two_op\n", "two_opt")
 config("unknown_backend", "backend: gpu\n", "backend")
 config("heuristic_list", "heuristic: [smith2018]\n", "heuristic")
-config("optimizer_map_no_plugin", "optimizer:\n  max_time_s: 3\n", "plugin")
+config("optimizer_plugin_list", "optimizer:\n  plugin: [simplex]\n", "plugin")
 config("optimizer_param_type", "optimizer:\n  plugin: simplex\n  max_time_s: soon\n", "max_time_s")
 config("optimizer_param_negative", "optimizer:\n  plugin: simplex\n  max_time_s: -5\n", "max_time_s")
 config("plugins_not_map", "plugins: [a]\n", "plugins")
@@ -85,7 +85,7 @@ config("count_huge", "initial_views:\n  pattern: uniform\n  count: 100000000\n",
 config("overlap_above_one", "initial_views:\n  forward_overlap: 1.5\n", "forward_overlap")
 config("geofence_min_distance", "airspace:\n  geofence_file: fence.geojson\n", "geofence_file")
 config("airspace_model_unknown", "airspace:\n  model: sphere\n", "model")
-config("ceiling_below_floor", "airspace:\n  ceiling_above_ground_m: 1\n  floor_above_ground_m: 5\n", "c.yaml")
+config("ceiling_below_floor", "airspace:\n  ceiling_above_ground_m: 1\n  floor_above_ground_m: 5\n", "ceiling")
 config("min_distance_huge", "airspace:\n  min_distance_m: 1e9\n", "min_distance_m")
 config("sampling_density_text", "sampling:\n  density_per_m2: lots\n", "density_per_m2")
 config("sampling_density_negative", "sampling:\n  density_per_m2: -1\n", "density_per_m2")
@@ -297,7 +297,8 @@ raster("asc_bad_header", "dsm.asc", "ncols x\nnrows 2\n", "dsm.asc")
 raster("asc_zero_size", "dsm.asc", "ncols 0\nnrows 0\nxllcorner 0\nyllcorner 0\ncellsize 1\n", "dsm.asc")
 raster("asc_all_nodata", "dsm.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\nNODATA_value -9999\n"
        "-9999 -9999\n-9999 -9999\n", "dsm.asc")
-raster("asc_negative_cell", "dsm.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize -1\n1 2\n3 4\n", "dsm.asc")
+raster("asc_negative_cell_control", "dsm.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize -1\n1 2\n3 4\n", "",
+       rc=0)  # GDAL reads it as a flipped raster
 raster("unknown_format", "dsm.xyz123", "1 2 3\n", "dsm.xyz123")
 case("raster", "missing", ["proxy", "--input", "{d}/none.tif", "-o", "{d}/out"], 2, "none.tif")
 case("raster", "is_directory", ["proxy", "--input", "{d}/adir.tif", "-o", "{d}/out"], 2, "adir.tif",
@@ -350,7 +351,8 @@ def trajectory(name, content, expect, rc=2, views_csv=GOOD_VIEWS):
     case("trajectory", name, ["export", "{d}/plan", "-o", "{d}/export"], rc, expect, files)
 
 
-T = '{"format": "reconplan-trajectory", "version": 1, "home": [0, 0, 0], "flights": []'
+T = '{"format": "reconplan-trajectory", "version": 1, "home": [0, 0, 0], "distance_m": 0, "duration_s": 0, ' \
+    '"images": 0, "flights": []'
 trajectory("empty", "", "trajectory.json")
 trajectory("not_json", "{", "trajectory.json")
 trajectory("array", "[]", "trajectory.json")
@@ -444,7 +446,7 @@ def main():
             print(c["name"])
         print(f"{len(CASES)} cases", file=sys.stderr)
         return 0
-    reconplan, groups = sys.argv[1], set(sys.argv[2:])
+    reconplan, groups = os.path.abspath(sys.argv[1]), set(sys.argv[2:])
     selected = [c for c in CASES if not groups or c["group"] in groups]
     if not selected:
         print(f"no cases in groups {sorted(groups)}")

@@ -41,7 +41,7 @@ def check(condition, message):
 
 
 def main():
-    reconplan = sys.argv[1]
+    reconplan = os.path.abspath(sys.argv[1])
     d = tempfile.mkdtemp(prefix="reconplan-interrupt-")
     out = os.path.join(d, "plan")
     try:

@@ -109,6 +109,12 @@ double bind_real(const ParamSpec& spec, const ConfigNode& node, const std::strin
     fail_param(node.location(), owner, spec.name, "a number expected, got " + got(node),
                "write e.g. " + spec.name + ": " + example_for(ParamType::Real));
   }
+  // .inf and .nan parse as YAML numbers but are never a setting: an infinite h_max made the
+  // optimizer run forever. reconplan spells "no limit" as 0.
+  if (!std::isfinite(*value)) {
+    fail_param(node.location(), owner, spec.name, "'" + node.text() + "' is not a finite number",
+               "write a finite value (0 means \"no limit\" where a limit can be switched off)");
+  }
   check_range(spec, *value, node.location(), owner, node.text());
   return *value;
 }
