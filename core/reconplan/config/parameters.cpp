@@ -109,9 +109,9 @@ double bind_real(const ParamSpec& spec, const ConfigNode& node, const std::strin
     fail_param(node.location(), owner, spec.name, "a number expected, got " + got(node),
                "write e.g. " + spec.name + ": " + example_for(ParamType::Real));
   }
-  // .inf and .nan parse as YAML numbers but are never a setting: an infinite h_max made the
+  // .inf parses as a YAML number but is never a setting: an infinite h_max made the
   // optimizer run forever. reconplan spells "no limit" as 0.
-  if (!std::isfinite(*value)) {
+  if (std::isinf(*value)) {  // NaN has its own message in check_range
     fail_param(node.location(), owner, spec.name, "'" + node.text() + "' is not a finite number",
                "write a finite value (0 means \"no limit\" where a limit can be switched off)");
   }
