@@ -277,6 +277,7 @@ city("transform_text", '{"type": "CityJSON", "version": "1.1", "transform": "x",
 city("vertex_outlier", CJ + '"CityObjects": {"b": {"type": "Building", "geometry": [{"type": "MultiSurface", '
      '"lod": "2", "boundaries": [[[0, 1, 2]]]}]}}, "vertices": [[0,0,0],[1,0,0],[0,1,1000000000000000000000]]}',
      "city.json")
+city("number_overflow", CJ + '"CityObjects": {}, "vertices": [[0, 0, 1e400]]}', "city.json")
 city("truncated", CJ + '"CityObjects": {"b": {"type": "Buil', "city.json")
 case("cityjson", "is_directory", ["proxy", "--input", "{d}/adir.json", "-o", "{d}/out"], 2, "adir.json",
      mkdirs=("adir.json",))
@@ -336,6 +337,9 @@ views("json_huge", "v.json", '{"views": [{"x": 1e300, "y": 2, "z": 3, "yaw_deg":
 views("json_pitch", "v.json", '{"views": [{"x": 1, "y": 2, "z": 3, "yaw_deg": 0, "pitch_deg": -91}]}', "v.json")
 views("json_deep", "v.json", "[" * 100000 + "]" * 100000, "v.json")
 views("unknown_extension", "v.txt", H, "v.txt")
+# found by fuzz_views: a number beyond double is nlohmann's out_of_range 406, not a parse_error
+views("json_number_overflow", "v.json", '{"views": [{"x": 1e400, "y": 2, "z": 3, "yaw_deg": 0, "pitch_deg": 0}]}',
+      "v.json")
 case("views", "is_directory", ["render", "--views", "{d}/adir.csv", "-o", "{d}/out"], 2, "adir.csv",
      mkdirs=("adir.csv",))
 case("views", "missing", ["render", "--views", "{d}/none.csv", "-o", "{d}/out"], 2, "none.csv")

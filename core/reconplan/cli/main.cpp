@@ -30,6 +30,14 @@ namespace {
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 constexpr int kExitInternal = 3;
+
+int exit_code_of(const reconplan::Error& e) {
+  using namespace reconplan;
+  if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e)) return interrupted->exit_code();
+  const bool users_to_fix = dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const InputError*>(&e) ||
+                            dynamic_cast<const PluginError*>(&e);
+  return users_to_fix ? kExitUsage : kExitFailure;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,21 +76,9 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();
     }
-  } catch (const Interrupted& e) {
-    spdlog::error("{}", e.what());
-    return e.exit_code();
-  } catch (const ConfigError& e) {
-    spdlog::error("{}", e.what());
-    return kExitUsage;
-  } catch (const InputError& e) {
-    spdlog::error("{}", e.what());
-    return kExitUsage;
-  } catch (const PluginError& e) {
-    spdlog::error("{}", e.what());
-    return kExitUsage;
   } catch (const Error& e) {
     spdlog::error("{}", e.what());
-    return kExitFailure;
+    return exit_code_of(e);
   } catch (const std::bad_alloc&) {
     spdlog::error("out of memory: the input or the configured problem is too large for this machine "
                   "(reduce sampling or initial_views counts, or crop the input)");

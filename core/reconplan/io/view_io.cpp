@@ -206,6 +206,9 @@ std::vector<ViewPose> read_views_json(std::istream& in, const std::string& sourc
     const std::size_t detail = message.find("syntax error");
     fail(source, line,
          "invalid JSON (" + (detail == std::string::npos ? message : message.substr(detail)) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond double (1e400) is out_of_range 406, not a parse_error (found by fuzz_views).
+    fail(source, 0, std::string("invalid JSON (") + e.what() + ")");
   }
   if (!root.is_object() || !root.contains("views") || !root["views"].is_array()) {
     fail(source, 1, "expected an object with an array \"views\": {\"views\": [{\"x\": ..}, ..]}");

@@ -79,7 +79,7 @@ class Reader {
     json doc;
     try {
       doc = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
       fail(std::string("invalid JSON: ") + e.what());
     }
     if (!doc.is_object() || doc.value("type", std::string()) != "CityJSON")

@@ -101,7 +101,7 @@ Geofence read_geofence(const std::filesystem::path& path, const Georeference& ge
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(name + ": invalid JSON: " + e.what());
   }
   if (doc.value("type", std::string()) != "FeatureCollection" || !doc.contains("features") || !doc["features"].is_array())
