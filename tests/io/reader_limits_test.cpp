@@ -80,5 +80,13 @@ TEST(ReaderLimits, ViewPositionsThatOverflowFloatAreRejected) {
   EXPECT_TRUE(contains(input_error_of([&] { read_views_json(json, "v.json"); }), "z = -1e+20 is beyond"));
 }
 
+TEST(ReaderLimits, JsonNumberBeyondDoubleIsAnInputError) {
+  // Found by fuzz_views: nlohmann throws out_of_range 406 (not parse_error) for 1e400, which
+  // reached the CLI as an internal error.
+  std::istringstream json(R"({"views": [{"x": 1e400, "y": 0, "z": 10, "yaw_deg": 0, "pitch_deg": -90}]})");
+  const std::string message = input_error_of([&] { read_views_json(json, "v.json"); });
+  EXPECT_TRUE(contains(message, "v.json: invalid JSON")) << message;
+}
+
 }  // namespace
 }  // namespace reconplan
