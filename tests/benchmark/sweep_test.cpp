@@ -39,7 +39,7 @@ TEST(Sweep, TinySceneProducesTheExpectedRows) {
   const auto rows = run_sweep(exe, plan, runs, out);
   ASSERT_EQ(rows.size(), 4u);
   for (const SweepRow& row : rows) {
-    ASSERT_EQ(row.exit_code, 0) << row.run.name << ": see " << (out / row.run.name / "log.txt");
+    ASSERT_EQ(row.exit_code, 0) << row.run.name << ": see " << (out / (row.run.name + ".log.txt"));
     EXPECT_TRUE(row.summary.is_object());
     EXPECT_GT(row.peak_memory_mb, 1.0);
   }

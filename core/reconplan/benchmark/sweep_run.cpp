@@ -82,14 +82,14 @@ std::vector<SweepRow> run_sweep(const std::filesystem::path& executable, const S
   while (done < runs.size()) {
     while (next < runs.size() && static_cast<int>(running.size()) < plan.parallel) {
       const SweepRunSpec& run = runs[next];
+      // The plan creates (and replaces) its own directory: the log lives beside it, not in it.
       const std::filesystem::path dir = output_dir / run.name;
-      std::filesystem::create_directories(dir, ec);
       std::vector<std::string> args = {"plan"};
       if (!plan.config.empty()) args.insert(args.end(), {"-c", plan.config.string()});
       for (const std::string& o : run.overrides) args.insert(args.end(), {"--set", o});
       for (const std::string& p : plan.plugin_paths) args.insert(args.end(), {"--plugin-path", p});
       args.insert(args.end(), {"-o", dir.string()});
-      running.push_back(start_child(executable, args, dir / "log.txt"));
+      running.push_back(start_child(executable, args, output_dir / (run.name + ".log.txt")));
       run_of[running.back().pid] = next++;
     }
     const ChildOutcome outcome = wait_any_child(running);
@@ -98,7 +98,7 @@ std::vector<SweepRow> run_sweep(const std::filesystem::path& executable, const S
     rows[index].peak_memory_mb = outcome.peak_memory_mb;
     if (outcome.exit_code != 0) {
       spdlog::warn("sweep: {} failed (exit {}), see {}", runs[index].name, outcome.exit_code,
-                   (output_dir / runs[index].name / "log.txt").string());
+                   (output_dir / (runs[index].name + ".log.txt")).string());
     }
     progress.update(++done, runs[index].name + (outcome.exit_code == 0 ? " ok" : " FAILED"));
   }

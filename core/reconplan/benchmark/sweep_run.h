@@ -1,7 +1,7 @@
 #pragma once
 // Running a sweep: each run is a child process `<reconplan> plan [-c config] --set ... -o <dir>`
 // (fork/exec of the reconplan executable, up to `parallel` at a time, each logging to
-// <dir>/log.txt), then one CSV row per run from its summary.json and the sweep plots.
+// <dir>.log.txt), then one CSV row per run from its summary.json and the sweep plots.
 #include <filesystem>
 #include <string>
 #include <vector>
