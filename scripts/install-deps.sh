@@ -26,8 +26,10 @@ packages=(
   proj-bin gdal-bin python3-pyproj python3-gdal  # the independent georeference checks of tests/mission
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
   libjs-three                      # three.js, compiled into report.html (the plan report's 3D view)
-  chromium python3                 # the report's browser test (tests/report) drives headless chromium
+  chromium python3                 # the bad-input catalogue (tests/catalogue); the report's browser test (tests/report)
 )
+# Only for scripts/fuzz.sh (libFuzzer targets, not part of the build or CI): `--fuzz` adds them.
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 
 is_installed() {
   dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"

@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <ios>
 #include <iostream>
+#include <filesystem>
 #include <memory>
+#include <new>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -21,7 +24,20 @@ std::vector<CommandInfo>& command_table() {
 }  // namespace reconplan::cli
 
 namespace {
-void on_interrupt(int) { reconplan::Termination::request_cancel(); }
+// Exit codes: 0 success, 1 a failure (disk full, device error, an interrupted run: 130/143),
+// 2 a usage or input error the user can fix (bad option, config, input file, plugin), 3 an
+// internal error (a bug). A crash shows as a signal, never as one of these.
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitInternal = 3;
+
+int exit_code_of(const reconplan::Error& e) {
+  using namespace reconplan;
+  if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e)) return interrupted->exit_code();
+  const bool users_to_fix = dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const InputError*>(&e) ||
+                            dynamic_cast<const PluginError*>(&e);
+  return users_to_fix ? kExitUsage : kExitFailure;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,10 +66,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints the help or the usage error
+    return code == 0 ? 0 : kExitUsage;
   }
   spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
-  std::signal(SIGINT, on_interrupt);
+  Termination::install_signal_handlers();
 
   try {
     for (auto& [sub, run] : runners) {
@@ -61,10 +78,25 @@ int main(int argc, char** argv) {
     }
   } catch (const Error& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    return exit_code_of(e);
+  } catch (const std::bad_alloc&) {
+    spdlog::error("out of memory: the input or the configured problem is too large for this machine "
+                  "(reduce sampling or initial_views counts, or crop the input)");
+    return kExitFailure;
+  } catch (const std::ios_base::failure& e) {
+    // A stream read the checks before it did not foresee (a directory or device given as a file).
+    spdlog::error("read error: {} (is an input path a directory or an unreadable file?)", e.what());
+    return kExitUsage;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Paths the checks before a write did not foresee (a race, a full or read-only disk).
+    spdlog::error("file system error: {}", e.what());
+    return kExitFailure;
   } catch (const std::exception& e) {
     spdlog::error("internal error: {} (please report this with the command line)", e.what());
-    return 3;
+    return kExitInternal;
+  } catch (...) {
+    spdlog::error("internal error: an unknown exception (please report this with the command line)");
+    return kExitInternal;
   }
   return 0;
 }

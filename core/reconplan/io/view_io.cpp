@@ -54,6 +54,16 @@ ViewPose make_view(const std::array<double, 5>& v, const std::string& source, st
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (!std::isfinite(v[k])) fail(source, line, where + kColumns[k] + " is not finite");
   }
+  // Positions this far out are no place on Earth in a local or projected frame, and they overflow
+  // the single-precision geometry of the ray tracers (Embree asserts on them).
+  constexpr double kMaxCoordinateM = 1e8;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (std::abs(v[k]) > kMaxCoordinateM) {
+      std::ostringstream s;
+      s << where << kColumns[k] << " = " << v[k] << " is beyond +-1e8 m (views are in local ENU metres)";
+      fail(source, line, s.str());
+    }
+  }
   if (v[4] < -90.0 || v[4] > 90.0) {
     std::ostringstream s;
     s << where << "pitch_deg " << v[4] << " is outside [-90, 90] (-90 = nadir, 0 = horizon)";
@@ -196,6 +206,9 @@ std::vector<ViewPose> read_views_json(std::istream& in, const std::string& sourc
     const std::size_t detail = message.find("syntax error");
     fail(source, line,
          "invalid JSON (" + (detail == std::string::npos ? message : message.substr(detail)) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond double (1e400) is out_of_range 406, not a parse_error (found by fuzz_views).
+    fail(source, 0, std::string("invalid JSON (") + e.what() + ")");
   }
   if (!root.is_object() || !root.contains("views") || !root["views"].is_array()) {
     fail(source, 1, "expected an object with an array \"views\": {\"views\": [{\"x\": ..}, ..]}");
@@ -225,6 +238,8 @@ std::vector<ViewPose> read_views(const std::filesystem::path& path) {
   if (ext != ".csv" && ext != ".json") {
     fail(path.string(), 0, "unknown view file format '" + ext + "' (use .csv or .json)");
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path.string(), 0, "is a directory, not a view file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path.string(), 0, "cannot open the view file for reading");
   return ext == ".csv" ? read_views_csv(in, path.string()) : read_views_json(in, path.string());

@@ -81,12 +81,14 @@ class Reader {
   }
 
   json parse() const {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path_, ec)) fail("is a directory, not a CityJSON file (name the .json file)");
     std::ifstream in(path_);
     if (!in) fail("cannot open the CityJSON file");
     json doc;
     try {
       doc = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
       fail(std::string("invalid JSON: ") + e.what());
     }
     if (!doc.is_object() || doc.value("type", std::string()) != "CityJSON")

@@ -94,12 +94,14 @@ bool Geofence::allows_segment(const Vec2d& a, const Vec2d& b) const {
 
 Geofence read_geofence(const std::filesystem::path& path, const Georeference& georeference) {
   const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": is a directory, not a geofence file");
   std::ifstream in(path);
   if (!in) throw InputError(name + ": cannot open the geofence file");
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(name + ": invalid JSON: " + e.what());
   }
   if (doc.value("type", std::string()) != "FeatureCollection" || !doc.contains("features") || !doc["features"].is_array())
