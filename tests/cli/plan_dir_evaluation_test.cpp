@@ -79,6 +79,16 @@ TEST(PlanDirEvaluation, AUtmLasPlanIsScoredExactlyAsThePlanScoredIt) {
   EXPECT_NE(log_of(dir / "evaluate.log").find("the same figures as the plan's summary.json"), std::string::npos);
   // The samples are the planning surface's: the proxy's closing bottom and skirts are not among them.
   EXPECT_EQ(evaluation["engine"]["samples"], summary["results"]["engine"]["samples"]);
+
+  // A plan config naming the same input (relative to the config file) scores the same samples:
+  // evaluate -c uses the config's proxy, not the built-in demo scene.
+  dir.write("site.yaml", "proxy:\n  source: point_cloud\n  path: site.las\nsampling:\n  density_per_m2: 2\n");
+  ASSERT_EQ(run("evaluate -c " + (dir / "site.yaml").string() + " --views " + (plan / "views.csv").string() + " -o " +
+                    (dir / "by_config").string(),
+                dir / "config.log"),
+            0)
+      << log_of(dir / "config.log");
+  EXPECT_EQ(read_json(dir / "by_config" / "summary.json")["figures"], planned);
 }
 
 TEST(InputCoordinates, AUtmMeshComesBackToTheMillimetreAfterTheProxyStage) {

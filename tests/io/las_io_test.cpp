@@ -109,6 +109,12 @@ TEST(LasIo, RefusesLazTruncatedAndBadScalesWithTheCause) {
   std::memcpy(bad.data() + 139, &zero, sizeof zero);  // y scale
   EXPECT_TRUE(contains(input_error_of([&] { read_las(dir.write("s.las", bad)); }), "scale"));
 
+  std::string huge_scale = make_las({}, kUtmPoints);
+  const double kilometre = 1000.0;  // a unit mistake in the x scale: points 7·10¹⁰ m away
+  std::memcpy(huge_scale.data() + 131, &kilometre, sizeof kilometre);
+  const std::string far = input_error_of([&] { read_las(dir.write("far.las", huge_scale)); });
+  EXPECT_TRUE(contains(far, "beyond +-1e8 m")) << far;
+
   std::string version = make_las({}, kUtmPoints);
   version[25] = 9;
   EXPECT_TRUE(contains(input_error_of([&] { read_las(dir.write("v.las", version)); }), "version 1.9"));

@@ -9,13 +9,13 @@
 // `reconplan evaluate PLAN_DIR` scores a plan's output directory as the plan did: its resolved
 // config.yaml, its proxy rebuilt from the inputs its summary.json records (the same samples, as
 // plan_engine.h builds them) and its views.csv, so the figures equal those in its summary.json
-// (which are printed beside them).
+// (which are printed beside them). A config whose proxy is an input file (proxy.source mesh,
+// point_cloud, dsm, cityjson) is scored on that proxy's samples too, as `plan` would score it.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -28,7 +28,6 @@
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
 #include "reconplan/planning/initial_views_config.h"
-#include "reconplan/scene/scene_config.h"
 #include "reconplan/util/error.h"
 #include "reconplan/util/text_file.h"
 
@@ -92,19 +91,22 @@ nlohmann::json planned_figures(const nlohmann::json& summary) {
   return nullptr;
 }
 
-/// The engine the plan optimised against: its proxy rebuilt from the same inputs (recorded as
-/// absolute paths in its summary) and config, so targets, area of interest and the observable
-/// filter select the same samples.
-std::unique_ptr<EngineSession> plan_dir_session(const nlohmann::json& plan, const ConfigNode& root,
-                                                const PluginRegistry& registry, const Camera& camera) {
-  const ParameterSet params = bind_parameters(proxy_schema(), section(root, "proxy"), "proxy");
-  proxy::ProxyOptions options = proxy::proxy_options(params);
-  use_recorded_proxy_inputs(options, plan.value("proxy_inputs", nlohmann::json()));
-  std::optional<UrbanScene> scene;
-  if (options.source == proxy::ProxySource::NadirCapture)
-    scene = make_scene(bind_parameters(scene_schema(), section(root, "scene"), "scene"));
-  const proxy::Proxy proxy = proxy::build_proxy(options, scene ? &scene->mesh : nullptr);
-  return make_plan_engine(root, registry, proxy, options, camera);
+/// The engine a plan optimises against: its proxy (from the config's input, or for a plan
+/// directory from the input paths its summary records as absolute) and plan_engine.h's samples,
+/// so targets, area of interest and the observable filter select what the plan selected.
+std::unique_ptr<EngineSession> plan_session(const nlohmann::json& plan, const ConfigNode& root,
+                                            const PluginRegistry& registry, const Camera& camera) {
+  proxy::ProxyOptions options = plan_proxy_options(root);
+  if (plan.is_object()) use_recorded_proxy_inputs(options, plan.value("proxy_inputs", nlohmann::json()));
+  return make_plan_engine(root, registry, build_plan_proxy(root, options), options, camera);
+}
+
+/// A config whose proxy is an input file is scored on that proxy, as `plan` does; a built-in
+/// scene (nadir_capture, or --scene) is scored on the scene's own mesh, the ground truth.
+bool scores_the_proxy(const ConfigNode& root) {
+  const ConfigNode* proxy = root.find("proxy");
+  const ConfigNode* source = proxy ? proxy->find("source") : nullptr;
+  return source && source->as_string() != proxy::proxy_source_name(proxy::ProxySource::NadirCapture);
 }
 
 int run_evaluate(EvaluateOptions o) {
@@ -126,7 +128,7 @@ int run_evaluate(EvaluateOptions o) {
   const PluginRegistry registry = discover_plugins(o.config, root);
   const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
   const nlohmann::json plan = of_plan ? plan_summary(o.plan_dir) : nlohmann::json();
-  auto session = of_plan ? plan_dir_session(plan, root, registry, camera)
+  auto session = of_plan || (o.scene.empty() && scores_the_proxy(root)) ? plan_session(plan, root, registry, camera)
                          : make_engine_session(scene_mesh_from_config(root), camera, root, registry);
 
   std::vector<ViewPose> views;

@@ -209,6 +209,12 @@ PointCloud read_las(const std::filesystem::path& path) {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
+  // As for the other readers (mesh_io.cpp): no place on Earth lies beyond 1e8 m in any frame.
+  constexpr double kMaxCoordinateM = 1e8;
+  if (!raw.empty() && std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) > kMaxCoordinateM)
+    fail(path, "points reach (" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) + ", " + std::to_string(lo.z()) +
+                   ") to (" + std::to_string(hi.x()) + ", " + std::to_string(hi.y()) + ", " + std::to_string(hi.z()) +
+                   "), beyond +-1e8 m: the scale factors or offsets of the header are wrong");
   const std::array<Vec3d, 2> bounds = {lo, hi};
   cloud.origin = raw.empty() ? Vec3d::Zero() : automatic_origin_for(bounds);
   cloud.positions.reserve(raw.size());

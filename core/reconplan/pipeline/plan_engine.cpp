@@ -3,6 +3,7 @@
 #include "reconplan/engine/engine_config.h"
 #include "reconplan/pipeline/backend_selection.h"
 #include "reconplan/pipeline/planning_surface.h"
+#include "reconplan/scene/scene_config.h"
 
 namespace reconplan {
 namespace {
@@ -14,6 +15,20 @@ const ConfigNode& section(const ConfigNode& root, const char* key) {
 }
 
 }  // namespace
+
+proxy::ProxyOptions plan_proxy_options(const ConfigNode& root) {
+  const ParameterSet params = bind_parameters(proxy_schema(), section(root, "proxy"), "proxy");
+  const std::filesystem::path file = params.location("path").file;
+  std::error_code ec;
+  const bool from_file = !file.empty() && std::filesystem::is_regular_file(file, ec);
+  return proxy::proxy_options(params, from_file ? file.parent_path() : std::filesystem::path());
+}
+
+proxy::Proxy build_plan_proxy(const ConfigNode& root, const proxy::ProxyOptions& options) {
+  if (options.source != proxy::ProxySource::NadirCapture) return proxy::build_proxy(options);
+  const UrbanScene scene = make_scene(bind_parameters(scene_schema(), section(root, "scene"), "scene"));
+  return proxy::build_proxy(options, &scene.mesh);
+}
 
 nlohmann::json recorded_proxy_inputs(const proxy::ProxyOptions& options) {
   nlohmann::json inputs = nlohmann::json::object();

@@ -22,6 +22,14 @@ nlohmann::json recorded_proxy_inputs(const proxy::ProxyOptions& options);
 /// The input paths of `options` replaced by those a plan recorded (recorded_proxy_inputs).
 void use_recorded_proxy_inputs(proxy::ProxyOptions& options, const nlohmann::json& recorded);
 
+/// The `proxy` section of `root`, relative paths resolved against the config file that set them
+/// (the working directory for --set values).
+proxy::ProxyOptions plan_proxy_options(const ConfigNode& root);
+
+/// The proxy a plan config plans on: built from its input file, or from a nadir capture of the
+/// config's built-in scene (generated here) for proxy.source nadir_capture.
+proxy::Proxy build_plan_proxy(const ConfigNode& root, const proxy::ProxyOptions& options);
+
 /// The config's top-level `seed` (1 where it has none).
 std::uint64_t plan_seed(const ConfigNode& root);
 

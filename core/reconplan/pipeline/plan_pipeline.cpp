@@ -44,13 +44,6 @@ const ConfigNode& section(const ConfigNode& root, const std::string& key) {
   return node ? *node : null_node;
 }
 
-/// Directory that relative paths of a parameter are resolved against: the config file that set it.
-std::filesystem::path base_dir_of(const ParameterSet& params, const std::string& name) {
-  const std::filesystem::path file = params.location(name).file;
-  if (!file.empty() && std::filesystem::is_regular_file(file)) return file.parent_path();
-  return {};
-}
-
 std::filesystem::path output_dir_of(const ConfigNode& root, const PlanRunOptions& options) {
   if (!options.output_dir.empty()) return options.output_dir;
   const ConfigNode* node = root.find("output_dir");
@@ -103,8 +96,7 @@ void run_stages(const ConfigNode& root, const PluginRegistry& registry, const st
   StageTimer stages(summary);
 
   // --- scene and proxy ----------------------------------------------------------------------
-  const ParameterSet proxy_params = bind_parameters(proxy_schema(), section(root, "proxy"), "proxy");
-  const proxy::ProxyOptions proxy_opts = proxy::proxy_options(proxy_params, base_dir_of(proxy_params, "path"));
+  const proxy::ProxyOptions proxy_opts = plan_proxy_options(root);
   summary["proxy_inputs"] = recorded_proxy_inputs(proxy_opts);
   std::optional<UrbanScene> scene;
   if (proxy_opts.source == proxy::ProxySource::NadirCapture) {
