@@ -31,11 +31,15 @@ proxy::Proxy build_plan_proxy(const ConfigNode& root, const proxy::ProxyOptions&
 }
 
 nlohmann::json recorded_proxy_inputs(const proxy::ProxyOptions& options) {
+  // absolute() only fails without a working directory; the path is kept as given then.
+  const auto absolute = [](const std::filesystem::path& p) {
+    std::error_code ec;
+    const std::filesystem::path a = std::filesystem::absolute(p, ec);
+    return (ec ? p : a).string();
+  };
   nlohmann::json inputs = nlohmann::json::object();
-  std::error_code ec;  // absolute() only fails without a working directory; the path is kept then
-  if (!options.path.empty()) inputs["path"] = std::filesystem::absolute(options.path, ec).string();
-  if (!options.area_of_interest.empty())
-    inputs["area_of_interest"] = std::filesystem::absolute(options.area_of_interest, ec).string();
+  if (!options.path.empty()) inputs["path"] = absolute(options.path);
+  if (!options.area_of_interest.empty()) inputs["area_of_interest"] = absolute(options.area_of_interest);
   return inputs;
 }
 
