@@ -43,6 +43,7 @@ airspace:
   model: min_distance         # min_distance (distance to the proxy) or height_map (§4.1 dilation)
   min_distance_m: 2.5         # minimum distance to any surface of the proxy
   ceiling_above_ground_m: 120 # common legal limit
+  ceiling_above_takeoff_m: 0  # > 0: also at most this far above the take-off ground (0: no such limit)
   floor_above_ground_m: 2.5
   bounds_margin_m: 10         # how far the airspace extends beyond the scene's footprint
   ground_window_m: 50         # floor/ceiling are above the ground below the drone: the terrain with

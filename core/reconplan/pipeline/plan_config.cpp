@@ -30,6 +30,9 @@ bool section_disabled(const ConfigNode* section) {
 ParameterSchema plan_airspace_schema() {
   ParameterSchema schema = airspace_schema();
   proxy::add_height_map_airspace_parameters(schema);
+  schema.real("ceiling_above_takeoff_m", 0.0).range(0.0, 10000.0).with_unit("m")
+      .describe("a second ceiling, this far above the ground at the take-off point (flights.home); 0 = none "
+                "(only ceiling_above_ground_m, measured from the ground below the drone)");
   return schema;
 }
 

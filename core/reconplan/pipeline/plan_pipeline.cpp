@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/airspace/min_distance_airspace.h"
+#include "reconplan/airspace/takeoff_ceiling.h"
 #include "reconplan/engine/engine_config.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/geometry/mesh_io.h"
@@ -129,6 +130,13 @@ void run_stages(const ConfigNode& root, const PluginRegistry& registry, const st
       // The unfiltered data and every object (proxy_builder.h), with the input's ground if it has one.
       airspace = std::make_unique<MinDistanceAirspace>(proxy.obstacle_mesh(), min_distance_airspace_options(params),
                                                        proxy.ground);
+    }
+    if (const double above_takeoff = params.get_real("ceiling_above_takeoff_m"); above_takeoff > 0.0) {
+      // The take-off point is the home the flights will use (given, or the automatic one, which
+      // the cap does not move: it lies near the ground).
+      const Vec3d takeoff = resolve_home(FlightOptions::from_config(section(root, "flights")), airspace.get());
+      const double takeoff_ground = airspace->ground_height(takeoff.head<2>());
+      airspace = std::make_unique<TakeoffCeilingAirspace>(std::move(airspace), takeoff_ground, above_takeoff);
     }
     nlohmann::json result = airspace->statistics();
     result["description"] = airspace->description();

@@ -320,6 +320,7 @@ class Reader {
         tri[c] = it->second;
       }
       if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) {
+        if (type_names_[triangle_types_[i]] == "TINRelief") model_.terrain_triangles.push_back(mesh.triangles.size());
         mesh.triangles.push_back(tri);
         model_.target_triangles.push_back(is_target(triangle_types_[i]) ? 1 : 0);
         ++model_.triangles_by_type[type_names_[triangle_types_[i]]];

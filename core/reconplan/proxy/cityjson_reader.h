@@ -49,6 +49,7 @@ struct CityModel {
   std::map<std::string, std::size_t> objects_by_type;    ///< objects that contributed geometry
   std::map<std::string, std::size_t> triangles_by_type;  ///< mesh triangles per type ("ground": the plane)
   std::vector<Eigen::AlignedBox2d> target_footprints;  ///< local (x, y) box of each target object
+  std::vector<std::size_t> terrain_triangles;  ///< mesh triangles of TINRelief objects (the ground model)
   std::vector<GroundPoint> object_bases;  ///< of every non-terrain object (ground model without TINRelief)
   bool has_terrain = false;        ///< a TINRelief object contributed geometry
   std::size_t buildings = 0;       ///< target objects that contributed geometry

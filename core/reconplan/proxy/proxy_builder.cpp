@@ -10,6 +10,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "reconplan/airspace/ground_sources.h"
 #include "reconplan/geometry/mesh_io.h"
 #include "reconplan/io/point_cloud_io.h"
 #include "reconplan/proxy/cityjson_reader.h"
@@ -205,6 +206,25 @@ TriangleMesh read_mesh_shifted(const std::filesystem::path& path, Georeference& 
   return mesh;
 }
 
+/// The ground of a classified cloud: its ASPRS class-2 (ground) points, where there are enough of
+/// them to describe terrain; empty otherwise (the airspace then estimates it from the surface).
+GroundGrid ground_from_ground_class(const PointCloud& cloud, const Vec3d& lo, const Vec3d& hi, Proxy& proxy) {
+  constexpr std::uint8_t kAsprsGround = 2;
+  constexpr std::size_t kMinimumGroundPoints = 16;
+  std::vector<Vec3f> ground;
+  for (std::size_t k = 0; k < cloud.positions.size(); ++k)
+    if (cloud.classes[k] == kAsprsGround && cloud.positions[k].allFinite()) ground.push_back(cloud.positions[k]);
+  proxy.statistics["ground_class_points"] = ground.size();
+  if (ground.size() < kMinimumGroundPoints) {
+    if (!ground.empty())
+      spdlog::info("proxy: only {} ground-class points; the ground is estimated from the surface", ground.size());
+    return {};
+  }
+  const Vec2d lo2 = lo.head<2>(), hi2 = hi.head<2>();
+  return ground_from_points(ground, lo2, hi2, ground_grid_spacing(lo2, hi2, 2.0),
+                            "ground class (ASPRS 2) of the point cloud, " + std::to_string(ground.size()) + " points");
+}
+
 void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
   const std::string what = options.path.string();
   PointCloud cloud = read_point_cloud(options.path);  // PLY or LAS, shifted in double (local_frame.h)
@@ -222,6 +242,7 @@ void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
     throw InputError(what + ": none of the " + std::to_string(cloud.positions.size()) +
                      " points has finite coordinates (all NaN or infinite)");
   proxy.statistics["points"] = points.size();
+  if (cloud.classes.size() == cloud.positions.size()) proxy.ground = ground_from_ground_class(cloud, lo, hi, proxy);
   proxy.statistics["points_dropped_nonfinite"] = cloud.positions.size() - points.size();
   // The reader's shift to the cloud's centre comes after the file's own offset (proxy.crs_offset).
   proxy.georeference.origin += cloud.origin;
@@ -466,7 +487,15 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
                                       {"objects_by_type", model.objects_by_type},
                                       {"triangles_by_type", model.triangles_by_type},
                                       {"targets", options.targets}};
-      if (!model.has_terrain) proxy.ground = ground_from_bases(model.object_bases, bounding_box(model.mesh));
+      if (model.has_terrain) {
+        const Box3f box = bounding_box(model.mesh);
+        const Vec2d lo = box.min().head<2>().cast<double>(), hi = box.max().head<2>().cast<double>();
+        proxy.ground = ground_from_triangles(model.mesh, model.terrain_triangles, lo, hi, ground_grid_spacing(lo, hi, 2.0),
+                                             "TINRelief of " + std::to_string(model.terrain_triangles.size()) +
+                                                 " triangles");
+      } else {
+        proxy.ground = ground_from_bases(model.object_bases, bounding_box(model.mesh));
+      }
       if (!proxy.ground.empty()) proxy.statistics["ground"] = proxy.ground.source;
       std::vector<std::uint8_t> targets = std::move(model.target_triangles);
       mesh_proxy(std::move(model.mesh), options, options.path.string(), proxy);
