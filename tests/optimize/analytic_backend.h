@@ -44,6 +44,8 @@ class AnalyticBackend final : public Backend {
     noise_ = amplitude;
     drift_ = drift;
   }
+  /// How often set_views ran (a full rebuild on a real backend).
+  std::size_t set_views_calls() const { return set_views_calls_; }
   /// O without the emulated noise.
   double exact_objective() const {
     refresh();
@@ -54,6 +56,7 @@ class AnalyticBackend final : public Backend {
   std::string description() const override { return "analytic test backend"; }
 
   void set_views(std::span<const ViewPose> views) override {
+    ++set_views_calls_;
     poses_.assign(views.begin(), views.end());
     active_.assign(views.size(), true);
     mark_changed();
@@ -206,6 +209,7 @@ class AnalyticBackend final : public Backend {
   mutable bool dirty_ = true;
   std::uint64_t changes_ = 0;
   double noise_ = 0.0;
+  std::size_t set_views_calls_ = 0;
   double drift_ = 0.0;
   mutable std::vector<float> h_;
   mutable std::vector<double> sum_w_;

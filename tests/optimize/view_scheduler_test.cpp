@@ -200,6 +200,33 @@ TEST(ViewScheduler, MeasuresTheClearanceOfEachPointOnce) {
                                                         << " evaluations";
 }
 
+// The pipeline sets the initial views for their figures before the optimizer starts: the
+// scheduler reuses that state (a full rebuild costs most of a minute per 0.1 km² of city) and
+// rebuilds only when the backend holds anything else; the result is the same either way.
+TEST(ViewScheduler, ReusesTheInitialViewsTheBackendAlreadyHolds) {
+  AnalyticProblem fresh;
+  ViewScheduler a(limited(120), simplex());
+  a.setup(fresh.problem);
+  const auto expected = a.solve(Termination());
+  EXPECT_EQ(fresh.backend->set_views_calls(), 1u);
+
+  AnalyticProblem preset;
+  preset.backend->set_views(preset.problem.initial_views);
+  ViewScheduler b(limited(120), simplex());
+  b.setup(preset.problem);
+  EXPECT_EQ(preset.backend->set_views_calls(), 1u) << "the views the backend held were set again";
+  EXPECT_TRUE(test::same_views(b.solve(Termination()).views, expected.views));
+
+  AnalyticProblem other;
+  std::vector<ViewPose> moved = other.problem.initial_views;
+  moved[4].position.x() += 1.0;
+  other.backend->set_views(moved);
+  ViewScheduler c(limited(120), simplex());
+  c.setup(other.problem);
+  EXPECT_EQ(other.backend->set_views_calls(), 2u) << "a backend holding other views must be set";
+  EXPECT_TRUE(test::same_views(c.solve(Termination()).views, expected.views));
+}
+
 TEST(ViewScheduler, StopsWhenTheGainOverTheWindowIsSmall) {
   AnalyticProblem p;
   ViewSchedulerOptions o;

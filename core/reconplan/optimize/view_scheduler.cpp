@@ -19,6 +19,20 @@ namespace reconplan {
 
 namespace {
 
+// True if the backend holds exactly `views` as its ids 0..n-1, all active: the state a fresh
+// set_views(views) would build (the pipeline set them for the initial network's figures), so a
+// second one would only recompute it (most of a minute per 0.1 km² of city on the CPU).
+bool holds_exactly(const Backend& backend, std::span<const ViewPose> views) {
+  if (backend.num_views() != views.size()) return false;
+  for (std::uint32_t id = 0; id < views.size(); ++id) {
+    if (!backend.is_active(id)) return false;
+    const ViewPose held = backend.view(id);
+    if (held.position != views[id].position || held.yaw_deg != views[id].yaw_deg || held.pitch_deg != views[id].pitch_deg)
+      return false;
+  }
+  return true;
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// O is a running sum over many samples: after thousands of incremental updates a backend that
@@ -116,7 +130,7 @@ void ViewScheduler::setup(const OptimizationProblem& problem) {
     spdlog::warn("optimizer: {} of {} initial views lay outside the airspace and were moved vertically into it",
                  lifted, problem_.initial_views.size());
   }
-  problem_.backend->set_views(problem_.initial_views);
+  if (!holds_exactly(*problem_.backend, problem_.initial_views)) problem_.backend->set_views(problem_.initial_views);
   views_.clear();
   views_.resize(problem_.initial_views.size());
   for (std::uint32_t id = 0; id < views_.size(); ++id) create_search(id, 0);

@@ -341,15 +341,17 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   require_setup("set_views");
   const auto t0 = now_ns();
   const std::size_t n = px_.size();
+  // The old views' lists go before the new ones are gathered: a city-size plan holds one set.
+  views_.clear();
+  store_.release();
   std::vector<std::vector<std::uint32_t>> samples_of_view(poses.size());
-  std::vector<std::vector<ObservationRay>> rays_of_view(poses.size());
   arena_->execute([&] {
     tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t v) {
       samples_of_view[v] = gather_visible(frustum_filter(poses[v]));
-      rays_of_view[v] = observation_rays(poses[v].position, samples_of_view[v], static_cast<std::uint32_t>(v));
     });
-    store_.build(static_cast<std::uint32_t>(n), samples_of_view, rays_of_view);
-    rays_of_view.clear();
+    store_.build(static_cast<std::uint32_t>(n), samples_of_view, [&](std::size_t v) {
+      return observation_rays(poses[v].position, samples_of_view[v], static_cast<std::uint32_t>(v));
+    });
     h_.assign(n, 0.0f);
     scene_.heuristic->sample_values(store_.view(), {}, h_);
   });

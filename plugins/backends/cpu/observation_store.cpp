@@ -12,7 +12,7 @@
 namespace reconplan::cpu {
 
 void ObservationStore::build(std::uint32_t num_samples, const std::vector<std::vector<std::uint32_t>>& samples_of_view,
-                             const std::vector<std::vector<ObservationRay>>& rays_of_view) {
+                             const RaysOfView& rays_of_view) {
   count_.assign(num_samples, 0);
   for (const auto& samples : samples_of_view) {
     for (std::uint32_t s : samples) ++count_[s];
@@ -35,14 +35,30 @@ void ObservationStore::build(std::uint32_t num_samples, const std::vector<std::v
   rays_.resize(total);
   used_ = capacity_sum_ = total;
   std::fill(count_.begin(), count_.end(), 0u);
-  for (std::size_t v = 0; v < samples_of_view.size(); ++v) {
-    const auto& samples = samples_of_view[v];
-    const auto& rays = rays_of_view[v];
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      const std::uint32_t s = samples[k];
-      rays_[offset_[s] + count_[s]++] = rays[k];
+  constexpr std::size_t kViewsPerBlock = 256;
+  std::vector<std::vector<ObservationRay>> block(kViewsPerBlock);
+  for (std::size_t first = 0; first < samples_of_view.size(); first += kViewsPerBlock) {
+    const std::size_t last = std::min(samples_of_view.size(), first + kViewsPerBlock);
+    tbb::parallel_for(first, last, [&](std::size_t v) { block[v - first] = rays_of_view(v); });
+    // Filled in view order, one thread: the order within a list never depends on threads.
+    for (std::size_t v = first; v < last; ++v) {
+      const auto& samples = samples_of_view[v];
+      const auto& rays = block[v - first];
+      if (rays.size() != samples.size()) throw Error("cpu backend: a view's rays and samples disagree (a backend bug)");
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const std::uint32_t s = samples[k];
+        rays_[offset_[s] + count_[s]++] = rays[k];
+      }
     }
   }
+}
+
+void ObservationStore::release() {
+  std::vector<ObservationRay>().swap(rays_);
+  std::vector<std::uint32_t>().swap(offset_);
+  std::vector<std::uint32_t>().swap(count_);
+  std::vector<std::uint32_t>().swap(capacity_);
+  num_rays_ = used_ = capacity_sum_ = 0;
 }
 
 void ObservationStore::reserve_rays(std::size_t size) {

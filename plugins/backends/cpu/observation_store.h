@@ -4,6 +4,7 @@
 // of the array; the array is compacted when the holes this leaves grow beyond a fraction of the
 // rays. The order within a list depends only on the order of operations, never on threads.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -13,11 +14,16 @@ namespace reconplan::cpu {
 
 class ObservationStore {
  public:
-  /// Builds all lists at once: rays_of_view[v] holds view v's rays for the samples
-  /// samples_of_view[v] (same order); lists get the rays in view order.
+  /// View v's rays for the samples samples_of_view[v], in that order.
+  using RaysOfView = std::function<std::vector<ObservationRay>(std::size_t view)>;
+  /// Builds all lists at once; lists get the rays in view order. The rays are made by
+  /// `rays_of_view` a block of views at a time (in parallel) and dropped once stored: holding every
+  /// view's rays besides the lists would double the largest allocation of a city-size plan.
   void build(std::uint32_t num_samples, const std::vector<std::vector<std::uint32_t>>& samples_of_view,
-             const std::vector<std::vector<ObservationRay>>& rays_of_view);
+             const RaysOfView& rays_of_view);
 
+  /// Frees every list (before a rebuild, so that old and new lists never coexist).
+  void release();
   /// Adds ray[k] to the list of samples[k] (distinct samples).
   void add(std::span<const std::uint32_t> samples, std::span<const ObservationRay> rays);
   /// Removes the ray of `view` from each listed sample's list. Throws Error if one is missing
