@@ -87,6 +87,7 @@ nlohmann::json bench_preset(const BenchCommandOptions& o, const std::string& pre
   if (summary.is_null()) throw Error("bench: " + preset + ": the plan wrote no readable summary.json in " + dir.string());
   nlohmann::json p = {{"wall_s", plan.wall_s}, {"peak_memory_mb", plan.peak_memory_mb},
                       {"stages_s", summary["stages"]}, {"total_s", summary.value("total_seconds", 0.0)}};
+  if (summary.contains("stage_memory_mb")) p["stage_memory_mb"] = summary["stage_memory_mb"];
   const auto& results = summary["results"];
   if (results.contains("engine")) p["engine"] = results["engine"];
   if (results.contains("optimize")) {

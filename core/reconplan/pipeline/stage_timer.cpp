@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/util/error.h"
+#include "reconplan/util/memory_usage.h"
 #include "reconplan/util/termination.h"
 
 namespace reconplan {
@@ -13,6 +14,7 @@ void StageTimer::run(const std::string& name, const std::function<nlohmann::json
   // The safe point of an interruption: between stages, with every earlier stage's files complete.
   Termination::throw_if_cancelled("before the " + name + " stage");
   spdlog::info("stage {}: started", name);
+  const bool per_stage_peak = reset_peak_memory();
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json result;
   try {
@@ -26,7 +28,14 @@ void StageTimer::run(const std::string& name, const std::function<nlohmann::json
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary_["stages"][name] = seconds;
   if (!result.is_null()) summary_["results"][name] = std::move(result);
-  spdlog::info("stage {}: done in {:.2f} s", name, seconds);
+  // The peak of this stage where the kernel lets the mark be reset, else of the run so far.
+  const MemoryUsage memory = memory_usage();
+  constexpr double kMiB = 1024.0 * 1024.0;
+  summary_["stage_memory_mb"][name] = {{"peak", static_cast<double>(memory.peak_resident_bytes) / kMiB},
+                                       {"end", static_cast<double>(memory.resident_bytes) / kMiB},
+                                       {"peak_is_per_stage", per_stage_peak}};
+  spdlog::info("stage {}: done in {:.2f} s, peak memory {:.2f} GiB", name, seconds,
+               static_cast<double>(memory.peak_resident_bytes) / (kMiB * 1024.0));
 }
 
 void StageTimer::skip(const std::string& name, const std::string& reason) {
