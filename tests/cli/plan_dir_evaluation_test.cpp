@@ -121,6 +121,53 @@ TEST(InputCoordinates, AUtmMeshComesBackToTheMillimetreAfterTheProxyStage) {
   }
 }
 
+// A LAS cloud on a slope (ground class 2 rising 8 m over 40 m, a 9 m building) planned with a
+// ceiling 24 m above the take-off ground: the ground comes from the cloud's ground class and no
+// waypoint or path sample of the flights rises above the take-off ceiling, although 20 m above the
+// upper slope would.
+TEST(TakeoffCeiling, NoFlightRisesAboveTheCeilingOverTheTakeoffGround) {
+  if (!fs::exists(RECONPLAN_EXECUTABLE)) GTEST_SKIP() << "reconplan executable not built: " << RECONPLAN_EXECUTABLE;
+  const test::TempDir dir;
+  std::vector<test::LasPoint> points;
+  for (int i = 0; i <= 80; ++i)
+    for (int j = 0; j <= 80; ++j) {
+      const double x = i * 0.5, y = j * 0.5, ground = 300.0 + 0.2 * x;
+      const bool roof = x >= 14 && x <= 26 && y >= 15 && y <= 25;
+      points.push_back({431200 + x, 5123400 + y, roof ? 300.0 + 0.2 * 14 + 9.0 : ground, roof ? 6 : 2});
+    }
+  test::LasSpec spec;
+  spec.offset_x = 431000;
+  spec.offset_y = 5123000;
+  spec.geokeys = {1, 1, 0, 1, 3072, 0, 1, 32631};
+  const fs::path cloud = dir.write("slope.las", test::make_las(spec, points));
+  const fs::path plan = dir / "plan";
+  const std::string sets =
+      " --set proxy.source=point_cloud --set proxy.path=" + cloud.string() +
+      " --set sampling.density_per_m2=2 --set optimizer.max_iterations=30 --set initial_views.altitude_m=20"
+      " --set airspace.ceiling_above_takeoff_m=24 --set engine.histogram_subdivisions=1"
+      " --set engine.orientation_resolution_deg=10";
+  ASSERT_EQ(run("plan -o " + plan.string() + sets, dir / "plan.log"), 0) << log_of(dir / "plan.log");
+  const nlohmann::json summary = read_json(plan / "summary.json");
+  const nlohmann::json& airspace = summary["results"]["airspace"];
+  EXPECT_NE(airspace["ground"].dump().find("ground class"), std::string::npos) << airspace["ground"].dump();
+  ASSERT_TRUE(airspace.contains("takeoff_ceiling_z")) << airspace.dump();
+  const double ceiling = airspace["takeoff_ceiling_z"].get<double>();
+  EXPECT_NEAR(ceiling - airspace["takeoff_ground_z"].get<double>(), 24.0, 1e-9);
+  const nlohmann::json trajectory = read_json(plan / "trajectory.json");
+  double highest = -1e9;
+  std::size_t checked = 0;
+  for (const auto& flight : trajectory["flights"]) {
+    for (const auto& w : flight["waypoints"]) highest = std::max(highest, w["position"][2].get<double>()), ++checked;
+    for (const auto& sample : flight["samples"]) highest = std::max(highest, sample[2].get<double>()), ++checked;
+  }
+  ASSERT_GT(checked, 10u);
+  EXPECT_LT(highest, ceiling) << "a flight rises above the take-off ceiling";
+  // 20 m above the top of the slope is above the take-off ceiling, so the cap binds: the initial
+  // views there were held below it and the flights reach up to it.
+  EXPECT_GT(300.0 + 0.2 * 40 + 20.0, ceiling);
+  EXPECT_GT(highest, ceiling - 4.0);
+}
+
 TEST(PlanDirEvaluation, NamesWhatADirectoryLacks) {
   if (!fs::exists(RECONPLAN_EXECUTABLE)) GTEST_SKIP() << "reconplan executable not built: " << RECONPLAN_EXECUTABLE;
   const test::TempDir dir;

@@ -15,6 +15,8 @@
 #include "reconplan/trajectory/flights.h"
 #include "reconplan/trajectory/leg_router.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/progress.h"
+#include "reconplan/util/termination.h"
 
 namespace reconplan {
 namespace {
@@ -595,12 +597,16 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
   auto view_at = [&](std::size_t i) -> const ViewPose& { return views[tour.order[i]]; };
   const bool t1 = model.kind == TimeModel::T1;
   std::vector<double> leg_s(n > 0 ? n - 1 : 0);
+  Progress leg_progress("trajectory: legs between views", leg_s.size());
   for (std::size_t i = 0; i + 1 < n; ++i) {
+    leg_progress.update(i);
+    Termination::throw_if_cancelled("while routing the legs of the trajectory");
     const auto& leg = provider.between(i);
     const auto [turn, tilt] = orientation_change(model.gimbal, &view_at(i), view_at(i + 1));
     leg_s[i] = t1 ? model.t1_photo_leg_s(polyline_length(leg))
                   : polyline_s(model, leg, turn, tilt) + model.view_hold(turn, tilt).hold_s;
   }
+  leg_progress.finish(fmt::format("{} routed around obstacles", provider.routed()));
   auto out_s = [&](std::size_t i) {
     const auto leg = provider.transit_estimate(i);
     if (t1) return model.t1_transit_s(polyline_length(leg)) + model.settle_s;
@@ -633,11 +639,18 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
     }
     std::vector<Flight> flights;
     double worst_excess = 0.0;
+    Progress flight_progress(attempt == 0 ? "trajectory: smoothing flights"
+                                          : fmt::format("trajectory: smoothing flights (split {})", attempt + 1),
+                             ranges.size());
     for (const auto& [first, last] : ranges) {
+      flight_progress.update(flights.size());
+      Termination::throw_if_cancelled("while smoothing the flights of the trajectory");
       flights.push_back(make_flight(provider, views, tour, first, last, home, airspace, trajectory_options, model));
       flights.back().duration_s += ground_s;
       worst_excess = std::max(worst_excess, flights.back().duration_s - flight_options.max_flight_time_s);
     }
+    flight_progress.finish(worst_excess <= 0.0 ? std::string("every flight within the battery")
+                                               : fmt::format("a flight {:.0f} s too long: splitting again", worst_excess));
     if (worst_excess <= 0.0) {
       trajectory.flights = std::move(flights);
       break;
