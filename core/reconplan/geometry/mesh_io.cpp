@@ -794,9 +794,16 @@ PlyData read_ply(const std::filesystem::path& path) {
 }
 
 /// Writes PLY headers and bodies; binary data is little endian whatever the host.
+/// Writes a PLY file as it is made, a few MiB at a time: a city-size sample cloud (60 M points,
+/// 2 GB) is never held in memory as a whole.
 class PlyWriter {
  public:
-  explicit PlyWriter(PlyEncoding encoding) : ascii_(encoding == PlyEncoding::Ascii) {
+  PlyWriter(const std::filesystem::path& path, PlyEncoding encoding)
+      : path_(path), ascii_(encoding == PlyEncoding::Ascii), file_(path, std::ios::binary | std::ios::trunc) {
+    if (!file_) {
+      throw Error(path.string() + ": cannot open file for writing (" + std::strerror(errno) +
+                  "); check that the directory exists and is writable");
+    }
     out_ = "ply\nformat ";
     out_ += ascii_ ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
     out_ += "comment written by reconplan (ENU metres)\n";
@@ -823,18 +830,32 @@ class PlyWriter {
   void end_row() {
     if (ascii_) out_ += '\n';
     at_line_start_ = true;
+    if (out_.size() >= kFlushBytes) flush();
   }
-  const std::string& str() const { return out_; }
+  /// Writes what is left and closes the file; every write is checked (a full disk is an error).
+  void close() {
+    flush();
+    file_.close();
+    if (!file_) throw Error(path_.string() + ": write failed (disk full?)");
+  }
 
  private:
+  static constexpr std::size_t kFlushBytes = std::size_t{4} << 20;
+  void flush() {
+    file_.write(out_.data(), static_cast<std::streamsize>(out_.size()));
+    if (!file_) throw Error(path_.string() + ": write failed (disk full?)");
+    out_.clear();
+  }
+  std::filesystem::path path_;
   bool ascii_;
   bool at_line_start_ = true;
+  std::ofstream file_;
   std::string out_;
 };
 
 void write_ply_mesh(const std::filesystem::path& path, const TriangleMesh& mesh, PlyEncoding encoding) {
   const bool colored = !mesh.vertex_colors.empty();
-  PlyWriter w(encoding);
+  PlyWriter w(path, encoding);
   w.header_line("element vertex " + std::to_string(mesh.num_vertices()));
   w.header_line("property float x");
   w.header_line("property float y");
@@ -859,7 +880,7 @@ void write_ply_mesh(const std::filesystem::path& path, const TriangleMesh& mesh,
     for (int k = 0; k < 3; ++k) w.value(static_cast<std::int32_t>(t[k]));
     w.end_row();
   }
-  write_file(path, w.str());
+  w.close();
 }
 
 void check_writable_mesh(const std::filesystem::path& path, const TriangleMesh& mesh) {
@@ -939,8 +960,18 @@ PointCloud read_point_cloud_ply(const std::filesystem::path& path) {
   return cloud;
 }
 
-void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& cloud,
-                           PlyEncoding encoding) {
+void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& cloud, PlyEncoding encoding) {
+  PointCloudView view;
+  view.origin = cloud.origin;
+  view.positions = cloud.positions;
+  view.normals = cloud.normals;
+  view.colors = cloud.colors;
+  view.values = cloud.values;
+  view.value_name = cloud.value_name;
+  write_point_cloud_ply(path, view, encoding);
+}
+
+void write_point_cloud_ply(const std::filesystem::path& path, const PointCloudView& cloud, PlyEncoding encoding) {
   const std::size_t n = cloud.positions.size();
   const auto check_size = [&](std::size_t size, const char* field) {
     if (size != 0 && size != n) {
@@ -959,7 +990,7 @@ void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& 
   }
   // A shifted cloud is written in its file coordinates, which need double precision.
   const bool shifted = cloud.origin != Vec3d::Zero();
-  PlyWriter w(encoding);
+  PlyWriter w(path, encoding);
   w.header_line("element vertex " + std::to_string(n));
   for (const char* axis : {"x", "y", "z"})
     w.header_line(std::string(shifted ? "property double " : "property float ") + axis);
@@ -987,7 +1018,7 @@ void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& 
     if (!cloud.values.empty()) w.value(cloud.values[i]);
     w.end_row();
   }
-  write_file(path, w.str());
+  w.close();
 }
 
 }  // namespace reconplan

@@ -38,6 +38,19 @@ struct PointCloud {
   std::string crs;  ///< the CRS the file names (LAS: WKT, or "EPSG:n[+m]" from GeoTIFF keys); else empty
 };
 PointCloud read_point_cloud_ply(const std::filesystem::path& path);
+
+/// The arrays of a point cloud to write, borrowed (a city's 60 M samples are written without a
+/// copy); empty spans are properties the file does not have.
+struct PointCloudView {
+  Vec3d origin = Vec3d::Zero();
+  std::span<const Vec3f> positions;
+  std::span<const Vec3f> normals;
+  std::span<const Eigen::Matrix<std::uint8_t, 3, 1>> colors;
+  std::span<const float> values;
+  std::string value_name = "value";
+};
+void write_point_cloud_ply(const std::filesystem::path& path, const PointCloudView& cloud,
+                           PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
 void write_point_cloud_ply(const std::filesystem::path& path, const PointCloud& cloud,
                            PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
 

@@ -38,16 +38,19 @@ nlohmann::json write_evaluation_outputs(const std::filesystem::path& dir, const 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("cannot create output directory " + dir.string() + ": " + ec.message());
-  PointCloud cloud;
-  cloud.positions = samples.positions;
-  cloud.normals = samples.normals;
-  cloud.values.assign(h.begin(), h.end());
-  cloud.value_name = "reconstructability";
-  cloud.colors.reserve(h.size());
+  // The samples' own arrays, not a copy: at city size they are gigabytes.
+  std::vector<Eigen::Matrix<std::uint8_t, 3, 1>> colors;
+  colors.reserve(h.size());
   for (float v : h) {
     const auto c = reconstructability_color(v, 3.0f);
-    cloud.colors.emplace_back(c[0], c[1], c[2]);
+    colors.emplace_back(c[0], c[1], c[2]);
   }
+  PointCloudView cloud;
+  cloud.positions = samples.positions;
+  cloud.normals = samples.normals;
+  cloud.colors = colors;
+  cloud.values = h;
+  cloud.value_name = "reconstructability";
   const auto ply = dir / (prefix + "samples.ply");
   write_point_cloud_ply(ply, cloud);
   HistogramPlot plot;

@@ -606,7 +606,7 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
     leg_s[i] = t1 ? model.t1_photo_leg_s(polyline_length(leg))
                   : polyline_s(model, leg, turn, tilt) + model.view_hold(turn, tilt).hold_s;
   }
-  leg_progress.finish(fmt::format("{} routed around obstacles", provider.routed()));
+  leg_progress.finish_if_shown(fmt::format("{} routed around obstacles", provider.routed()));
   auto out_s = [&](std::size_t i) {
     const auto leg = provider.transit_estimate(i);
     if (t1) return model.t1_transit_s(polyline_length(leg)) + model.settle_s;
@@ -649,7 +649,7 @@ Trajectory plan_trajectory(const std::vector<ViewPose>& views, const TourResult&
       flights.back().duration_s += ground_s;
       worst_excess = std::max(worst_excess, flights.back().duration_s - flight_options.max_flight_time_s);
     }
-    flight_progress.finish(worst_excess <= 0.0 ? std::string("every flight within the battery")
+    flight_progress.finish_if_shown(worst_excess <= 0.0 ? std::string("every flight within the battery")
                                                : fmt::format("a flight {:.0f} s too long: splitting again", worst_excess));
     if (worst_excess <= 0.0) {
       trajectory.flights = std::move(flights);

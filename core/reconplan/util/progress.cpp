@@ -65,6 +65,18 @@ void Progress::finish(const std::string& status, bool complete) {
   draw(true);
 }
 
+void Progress::finish_if_shown(const std::string& status) {
+  {
+    std::lock_guard lock(mutex_);
+    if (finished_) return;
+    if (last_draw_ == start_) {  // never drawn
+      finished_ = true;
+      return;
+    }
+  }
+  finish(status);
+}
+
 void Progress::draw(bool final_line) {
   const double elapsed = seconds_between(start_, std::chrono::steady_clock::now());
   std::string counter = std::to_string(done_);

@@ -21,6 +21,9 @@ class Progress {
   /// The final line. `complete`: the work is done (the counter shows the total); false for a run
   /// stopped early (time limit, interruption), whose counter stays where it is.
   void finish(const std::string& status = {}, bool complete = true);
+  /// finish() where a line was already shown (the work took longer than one line interval), else
+  /// nothing: for work that is quick on most inputs and long only on city-size ones.
+  void finish_if_shown(const std::string& status = {});
 
  private:
   void draw(bool final_line);

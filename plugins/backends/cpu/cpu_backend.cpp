@@ -8,6 +8,7 @@
 #include "cpu_backend.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -19,6 +20,7 @@
 #include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/progress.h"
 
 namespace reconplan::cpu {
 
@@ -345,10 +347,14 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   views_.clear();
   store_.release();
   std::vector<std::vector<std::uint32_t>> samples_of_view(poses.size());
+  Progress progress("cpu backend: visibility of the views", poses.size());  // minutes on a district
+  std::atomic<std::size_t> gathered{0};
   arena_->execute([&] {
     tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t v) {
       samples_of_view[v] = gather_visible(frustum_filter(poses[v]));
+      progress.update(++gathered);
     });
+    progress.finish_if_shown();
     store_.build(static_cast<std::uint32_t>(n), samples_of_view, [&](std::size_t v) {
       return observation_rays(poses[v].position, samples_of_view[v], static_cast<std::uint32_t>(v));
     });

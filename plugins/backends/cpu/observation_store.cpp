@@ -1,11 +1,14 @@
 #include "observation_store.h"
 
 #include <algorithm>
+#include <cstring>
+#include <numeric>
 #include <atomic>
 #include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include "reconplan/util/error.h"
 
@@ -32,6 +35,10 @@ void ObservationStore::build(std::uint32_t num_samples, const std::vector<std::v
                 "or fewer views");
   }
   std::vector<ObservationRay>().swap(rays_);
+  // Room for the lists the optimizer relocates, reserved up front: growing a vector of gigabytes
+  // later would copy it (both copies resident at once). Reserved pages nothing has written to
+  // take no memory.
+  rays_.reserve(total + total / 16 + 64);
   rays_.resize(total);
   used_ = capacity_sum_ = total;
   std::fill(count_.begin(), count_.end(), 0u);
@@ -142,25 +149,39 @@ std::vector<ObservationRay> ObservationStore::rays_of(std::span<const std::uint3
 }
 
 void ObservationStore::compact(std::size_t growth) {
-  // Squeeze out the holes and give every list its one spare slot again.
-  std::vector<std::uint32_t> new_offset(count_.size()), new_capacity(count_.size());
-  std::size_t total = 0;
-  for (std::size_t s = 0; s < count_.size(); ++s) {
-    new_offset[s] = static_cast<std::uint32_t>(total);
-    new_capacity[s] = capacity_for(count_[s]);
-    total += new_capacity[s];
-  }
-  std::vector<ObservationRay> next;
-  next.reserve(total + growth + (total + growth) / 32 + 16);
-  next.resize(total);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count_.size(), 4096), [&](const auto& r) {
-    for (std::size_t s = r.begin(); s < r.end(); ++s) {
-      std::copy(rays_.begin() + offset_[s], rays_.begin() + offset_[s] + count_[s], next.begin() + new_offset[s]);
-    }
+  // Squeeze out the holes and give every list its one spare slot again, in place: a city's array
+  // (gigabytes) is never held twice. Lists are taken in the order they lie in the array. First
+  // each moves down to a tight layout (no slack): its new start is at or below its old one, since
+  // the lists before it occupied at least their counts below it. Then, from the last, each moves
+  // up to its final place with its spare slot: at or above its tight place, and above every list
+  // not yet moved. The order within each list is kept, so results do not depend on compactions.
+  const std::size_t n = count_.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return offset_[a] != offset_[b] ? offset_[a] < offset_[b] : a < b;
   });
-  rays_.swap(next);
-  offset_.swap(new_offset);
-  capacity_.swap(new_capacity);
+  ObservationRay* data = rays_.data();
+  std::size_t tight = 0, total = 0;
+  for (std::uint32_t s : order) {
+    if (count_[s] > 0) std::memmove(data + tight, data + offset_[s], count_[s] * sizeof(ObservationRay));
+    offset_[s] = static_cast<std::uint32_t>(tight);
+    tight += count_[s];
+    total += capacity_for(count_[s]);
+  }
+  if (total > rays_.size()) {  // only if nearly every list was full: the array grows once
+    reserve_rays(total + growth);
+    data = rays_.data();
+  }
+  std::size_t end = total;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const std::uint32_t s = *it;
+    const std::uint32_t cap = capacity_for(count_[s]);
+    end -= cap;
+    if (count_[s] > 0) std::memmove(data + end, data + offset_[s], count_[s] * sizeof(ObservationRay));
+    offset_[s] = static_cast<std::uint32_t>(end);
+    capacity_[s] = cap;
+  }
   used_ = capacity_sum_ = total;
   ++compactions_;
 }

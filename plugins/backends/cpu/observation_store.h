@@ -42,8 +42,9 @@ class ObservationStore {
   }
   const std::vector<std::uint32_t>& counts() const { return count_; }
   std::size_t num_rays() const { return num_rays_; }
-  /// Bytes of the ray array including all slack (allocated capacity).
-  std::size_t ray_bytes() const { return rays_.capacity() * sizeof(ObservationRay); }
+  /// Bytes of the ray array in use, the lists' spare slots and holes included (room reserved for
+  /// growth that nothing has written to is not resident and not counted).
+  std::size_t ray_bytes() const { return rays_.size() * sizeof(ObservationRay); }
   /// Bytes of the per-sample index arrays (offset, count, capacity).
   std::size_t index_bytes() const { return 3 * count_.capacity() * sizeof(std::uint32_t); }
   std::uint64_t relocations() const { return relocations_; }
