@@ -1,5 +1,5 @@
 # reconplan_benchmark (issue 8): what scores a flight plan beyond the planner's own figures —
-# baseline placements shared by the baseline optimizer plugins, the renderer (procedural noise
+# the renderer (procedural noise
 # texture, PNG), the reconstruction evaluation (Helmert + ICP alignment, accuracy, completeness,
 # tables) and the ablation sweep runner.
 find_package(ZLIB REQUIRED)

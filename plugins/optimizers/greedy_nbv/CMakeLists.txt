@@ -2,7 +2,7 @@
 # baseline plugins (nadir_grid, oblique_grid, greedy_nbv) through the registry on a tiny scene.
 reconplan_add_plugin(KIND optimizer NAME greedy_nbv
   SOURCES greedy_nbv_optimizer.cpp candidate_grid.cpp
-  LIBS reconplan_benchmark
+  LIBS reconplan_planning
   TESTS baseline_plugins_test.cpp candidate_grid_test.cpp
   TEST_LIBS reconplan_planning)
 foreach(_plugin reconplan_optimizer_nadir_grid reconplan_optimizer_oblique_grid reconplan_optimizer_greedy_nbv

@@ -25,7 +25,7 @@
 #include <spdlog/spdlog.h>
 
 #include "candidate_grid.h"
-#include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/planning/baseline_placement.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
 #include "reconplan/util/progress.h"

@@ -2,4 +2,4 @@
 # baseline test covers all three baseline plugins through the registry.
 reconplan_add_plugin(KIND optimizer NAME nadir_grid
   SOURCES nadir_grid_optimizer.cpp
-  LIBS reconplan_benchmark)
+  LIBS reconplan_planning)

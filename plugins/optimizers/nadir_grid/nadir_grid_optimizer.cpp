@@ -11,7 +11,7 @@
 // | side_overlap    | real | 0.8     | overlap between flight lines (image width)                 |
 #include <chrono>
 
-#include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/planning/baseline_placement.h"
 #include "reconplan/plugin/plugin.h"
 
 namespace reconplan {

@@ -9,7 +9,7 @@
 // | altitude_m | real | 25      | above the proxy's ground                                  |
 #include <chrono>
 
-#include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/planning/baseline_placement.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
 

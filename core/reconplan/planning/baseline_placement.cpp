@@ -1,4 +1,4 @@
-#include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/planning/baseline_placement.h"
 
 #include <string>
 
