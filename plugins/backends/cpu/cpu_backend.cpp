@@ -457,13 +457,14 @@ CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   m.id = id;
   const std::vector<std::uint32_t>& samples = views_[id].samples;
   const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
-  m.index_of.assign(px_.size(), -1);
+  if (!std::is_sorted(samples.begin(), samples.end()))  // MovingView::find searches them
+    throw Error("cpu backend: view " + std::to_string(id) + "'s samples are not in ascending order (a bug)");
+  m.samples = samples;
   m.h_without.resize(samples.size());
   m.opens_cell.assign(grid_->num_cells(), 0);
   const float h_max = objective_params_.h_max;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::uint32_t s = samples[k];
-    m.index_of[s] = static_cast<std::int32_t>(k);
     m.h_without[k] = h_after_change(h_[s], -1.0f * delta_h[k], store_.count(s) - 1);  // as deactivate_one
     if (m.h_without[k] < h_max) m.opens_cell[cell_of_[s]] = 1;
   }

@@ -9,6 +9,7 @@
 // Observation lists are built once by set_views() and then updated per view; h of the samples a
 // view sees is recomputed from their lists after every change, and O is kept as a double sum
 // updated by the cost differences of those samples.
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <map>
@@ -64,13 +65,16 @@ class CpuBackend final : public Backend {
   /// at h_max (open without it, so the candidate's cell and sample culling must keep them).
   struct MovingView {
     std::uint32_t id = kNoView;
-    std::vector<std::int32_t> index_of;  ///< per sample: index into h_without, or -1 (not seen)
-    std::vector<float> h_without;
+    /// The samples it sees, ascending (its view record's list). A lookup by binary search, not an
+    /// array over all samples: a round prepares tens of moving views at once, and per-sample
+    /// arrays of a city's 60 M samples would take gigabytes each.
+    std::vector<std::uint32_t> samples;
+    std::vector<float> h_without;          ///< per entry of samples
     std::vector<std::uint8_t> opens_cell;  ///< per grid cell: holds a sample open only without the view
     /// h without the view, or nullptr if it does not see s.
     const float* find(std::uint32_t s) const {
-      const std::int32_t i = index_of[s];
-      return i < 0 ? nullptr : &h_without[static_cast<std::size_t>(i)];
+      const auto it = std::lower_bound(samples.begin(), samples.end(), s);
+      return it == samples.end() || *it != s ? nullptr : &h_without[static_cast<std::size_t>(it - samples.begin())];
     }
   };
   MovingView prepare_moving_view(std::uint32_t id) const;
