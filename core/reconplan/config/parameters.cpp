@@ -29,9 +29,10 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 
 std::string describe_range(const ParamSpec& spec) {
   if (spec.min_value && spec.max_value) {
-    return "[" + format_number(*spec.min_value) + ", " + format_number(*spec.max_value) + "]";
+    return (spec.min_exclusive ? "(" : "[") + format_number(*spec.min_value) + ", " + format_number(*spec.max_value) +
+           "]";
   }
-  if (spec.min_value) return ">= " + format_number(*spec.min_value);
+  if (spec.min_value) return (spec.min_exclusive ? "> " : ">= ") + format_number(*spec.min_value);
   return "<= " + format_number(*spec.max_value);
 }
 
@@ -73,10 +74,12 @@ const char* example_for(ParamType type) {
   return "?";
 }
 
-// All binding errors look alike: "<where>: <owner>: parameter '<name>': <what> (<how to fix>)".
+// All binding errors look alike: "<where>: <owner>: parameter '<name>': <what> (<how to fix>)"; a
+// value set in code has no location.
 [[noreturn]] void fail_param(const SourceLocation& where, const std::string& owner, const std::string& name,
                              const std::string& what, const std::string& fix) {
-  throw ConfigError(where.str() + ": " + owner + ": parameter '" + name + "': " + what + " (" + fix + ")");
+  const std::string prefix = where.file.empty() ? std::string() : where.str() + ": ";
+  throw ConfigError(prefix + owner + ": parameter '" + name + "': " + what + " (" + fix + ")");
 }
 
 std::string got(const ConfigNode& node) {
@@ -94,7 +97,7 @@ void check_range(const ParamSpec& spec, double value, const SourceLocation& wher
   if (std::isnan(value)) {
     fail_param(where, owner, spec.name, "NaN is not a valid value", "give a number");
   }
-  const bool below = spec.min_value && value < *spec.min_value;
+  const bool below = spec.min_value && (value < *spec.min_value || (spec.min_exclusive && value == *spec.min_value));
   const bool above = spec.max_value && value > *spec.max_value;
   if (below || above) {
     fail_param(where, owner, spec.name, shown + " is out of range " + describe_range(spec),
@@ -213,6 +216,35 @@ const char* param_type_name(ParamType type) {
   return "?";
 }
 
+void check_parameter_value(const ParamSpec& spec, const ParamValue& value, const std::string& owner) {
+  const SourceLocation nowhere{};
+  auto check_real = [&](double v) {
+    if (std::isinf(v)) fail_param(nowhere, owner, spec.name, "an infinite value", "give a finite number");
+    check_range(spec, v, nowhere, owner, format_number(v));
+  };
+  if (const auto* v = std::get_if<std::int64_t>(&value)) check_range(spec, static_cast<double>(*v), nowhere, owner, std::to_string(*v));
+  if (const auto* v = std::get_if<double>(&value)) check_real(*v);
+  if (const auto* list = std::get_if<std::vector<double>>(&value)) {
+    for (double v : *list) check_real(v);
+  }
+  if (const auto* text = std::get_if<std::string>(&value)) {
+    if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), *text) == spec.choices.end()) {
+      fail_param(nowhere, owner, spec.name, "'" + *text + "' is not one of " + join(spec.choices),
+                 "use one of " + join(spec.choices));
+    }
+  }
+}
+
+namespace {
+ParamSpec make_spec(const std::string& name, ParamType type, std::optional<ParamValue> default_value) {
+  ParamSpec spec;
+  spec.name = name;
+  spec.type = type;
+  spec.default_value = std::move(default_value);
+  return spec;
+}
+}  // namespace
+
 // --- ParameterSchema --------------------------------------------------------------------------
 
 ParamSpec& ParameterSchema::add(ParamSpec spec) {
@@ -222,22 +254,22 @@ ParamSpec& ParameterSchema::add(ParamSpec spec) {
 }
 
 ParamSpec& ParameterSchema::boolean(const std::string& name, bool default_value) {
-  return add(ParamSpec{name, ParamType::Bool, ParamValue{default_value}, {}, {}, {}, {}, {}});
+  return add(make_spec(name, ParamType::Bool, ParamValue{default_value}));
 }
 ParamSpec& ParameterSchema::integer(const std::string& name, std::int64_t default_value) {
-  return add(ParamSpec{name, ParamType::Int, ParamValue{default_value}, {}, {}, {}, {}, {}});
+  return add(make_spec(name, ParamType::Int, ParamValue{default_value}));
 }
 ParamSpec& ParameterSchema::real(const std::string& name, double default_value) {
-  return add(ParamSpec{name, ParamType::Real, ParamValue{default_value}, {}, {}, {}, {}, {}});
+  return add(make_spec(name, ParamType::Real, ParamValue{default_value}));
 }
 ParamSpec& ParameterSchema::text(const std::string& name, std::string default_value) {
-  return add(ParamSpec{name, ParamType::String, ParamValue{std::move(default_value)}, {}, {}, {}, {}, {}});
+  return add(make_spec(name, ParamType::String, ParamValue{std::move(default_value)}));
 }
 ParamSpec& ParameterSchema::real_list(const std::string& name, std::vector<double> default_value) {
-  return add(ParamSpec{name, ParamType::RealList, ParamValue{std::move(default_value)}, {}, {}, {}, {}, {}});
+  return add(make_spec(name, ParamType::RealList, ParamValue{std::move(default_value)}));
 }
 ParamSpec& ParameterSchema::required(const std::string& name, ParamType type) {
-  return add(ParamSpec{name, type, std::nullopt, {}, {}, {}, {}, {}});
+  return add(make_spec(name, type, std::nullopt));
 }
 
 const ParamSpec* ParameterSchema::find(const std::string& name) const {

@@ -26,6 +26,7 @@ struct ParamSpec {
   std::optional<ParamValue> default_value;   ///< none: the parameter is required
   std::optional<double> min_value;           ///< inclusive (Int, Real, each RealList element)
   std::optional<double> max_value;           ///< inclusive
+  bool min_exclusive = false;                ///< min_value itself is not allowed (e.g. (0, 1])
   std::vector<std::string> choices;          ///< allowed values of a String (empty: any)
   std::string unit;                          ///< e.g. "m", "deg", "s"; empty if none
   std::string doc;                           ///< one line
@@ -34,6 +35,8 @@ struct ParamSpec {
   ParamSpec& min(double v) { min_value = v; return *this; }
   ParamSpec& max(double v) { max_value = v; return *this; }
   ParamSpec& range(double lo, double hi) { min_value = lo; max_value = hi; return *this; }
+  /// Values strictly greater than v (a fraction that must not be 0).
+  ParamSpec& above(double v) { min_value = v; min_exclusive = true; return *this; }
   ParamSpec& one_of(std::vector<std::string> values) { choices = std::move(values); return *this; }
   ParamSpec& with_unit(std::string u) { unit = std::move(u); return *this; }
   ParamSpec& describe(std::string d) { doc = std::move(d); return *this; }
@@ -53,6 +56,8 @@ class ParameterSchema {
   ParamSpec& real_list(const std::string& name, std::vector<double> default_value);
   /// A parameter without default: binding fails if it is missing.
   ParamSpec& required(const std::string& name, ParamType type);
+  /// A spec of another schema (a section composed of several structs' schemas).
+  ParamSpec& append(ParamSpec spec) { return add(std::move(spec)); }
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;
@@ -108,8 +113,11 @@ ParameterSet default_parameters(const ParameterSchema& schema, const std::string
 
 /// A value as it would be written in YAML ("2.5", "true", "[1, 2]", "RRTConnect").
 std::string param_value_text(const ParamValue& value);
-/// The allowed values of a spec: "[1, 10000]", ">= 0", "<= 5", "one of a, b", or empty.
+/// The allowed values of a spec: "[1, 10000]", "(0, 1]", ">= 0", "<= 5", "one of a, b", or empty.
 std::string param_constraint_text(const ParamSpec& spec);
+/// Checks a value set in code (not read from a config) against its spec: finite, in range, among
+/// the choices. Throws ConfigError "<owner>: parameter '<name>': <what> (<how to fix>)".
+void check_parameter_value(const ParamSpec& spec, const ParamValue& value, const std::string& owner);
 
 /// The closest of `candidates` to `word` by edit distance, or empty if none is reasonably close.
 std::string nearest_match(const std::string& word, const std::vector<std::string>& candidates);
