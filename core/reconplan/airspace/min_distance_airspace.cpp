@@ -12,39 +12,13 @@
 
 namespace reconplan {
 
-namespace {
-
-bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
-
-}  // namespace
-
 void MinDistanceAirspaceOptions::check() const {
-  auto fail = [](const std::string& field, const std::string& why) {
-    throw ConfigError("airspace: " + field + " " + why);
-  };
-  if (!finite_nonneg(min_distance_m)) fail("min_distance_m", "must be a finite value >= 0");
-  if (!finite_nonneg(floor_above_ground_m)) fail("floor_above_ground_m", "must be a finite value >= 0");
-  if (!std::isfinite(ceiling_above_ground_m) || ceiling_above_ground_m <= floor_above_ground_m) {
-    fail("ceiling_above_ground_m", "must be finite and above floor_above_ground_m (" +
-                                       std::to_string(floor_above_ground_m) + " m)");
-  }
-  if (!finite_nonneg(bounds_margin_m)) fail("bounds_margin_m", "must be a finite value >= 0");
-  if (!std::isfinite(ground_cell_m) || ground_cell_m <= 0.0) fail("ground_cell_m", "must be > 0");
-  if (!finite_nonneg(ground_window_m)) fail("ground_window_m", "must be a finite value >= 0");
+  airspace_limits_schema().check(*this, "airspace");
+  if (!std::isfinite(ground_cell_m) || ground_cell_m <= 0.0) throw ConfigError("airspace: ground_cell_m must be > 0");
 }
 
 void add_min_distance_airspace_parameters(ParameterSchema& schema) {
-  schema.real("min_distance_m", 2.5).range(0.0, 1000.0).with_unit("m")
-      .describe("minimum distance to any surface of the proxy");
-  schema.real("ceiling_above_ground_m", 120.0).range(0.0, 10000.0).with_unit("m")
-      .describe("highest flight altitude above the ground below");
-  schema.real("floor_above_ground_m", 2.5).range(0.0, 10000.0).with_unit("m")
-      .describe("lowest flight altitude above the ground below");
-  schema.real("bounds_margin_m", 10.0).range(0.0, 100000.0).with_unit("m")
-      .describe("how far the airspace extends beyond the scene's footprint");
-  schema.real("ground_window_m", 50.0).range(0.0, 100000.0).with_unit("m")
-      .describe("the ground below the drone (floor, ceiling) is the top surface with everything narrower than twice "
-                "this removed (morphological opening); 0: the top surface itself");
+  for (const ParamSpec& spec : airspace_limits_schema().schema().specs()) schema.append(spec);
 }
 
 ParameterSchema airspace_schema() {
@@ -57,16 +31,7 @@ ParameterSchema airspace_schema() {
 
 MinDistanceAirspaceOptions min_distance_airspace_options(const ParameterSet& params) {
   MinDistanceAirspaceOptions o;
-  o.min_distance_m = params.get_real("min_distance_m");
-  o.ceiling_above_ground_m = params.get_real("ceiling_above_ground_m");
-  o.floor_above_ground_m = params.get_real("floor_above_ground_m");
-  o.bounds_margin_m = params.get_real("bounds_margin_m");
-  o.ground_window_m = params.get_real("ground_window_m");
-  if (o.ceiling_above_ground_m <= o.floor_above_ground_m) {
-    params.fail("ceiling_above_ground_m",
-                "ceiling_above_ground_m (" + std::to_string(o.ceiling_above_ground_m) +
-                    ") must be above floor_above_ground_m (" + std::to_string(o.floor_above_ground_m) + ")");
-  }
+  airspace_limits_schema().read_into(params, o);
   return o;
 }
 

@@ -15,21 +15,13 @@
 // The obstacle mesh is what clearance is guaranteed against: for the proxy builder's inputs the
 // unfiltered data (every CityJSON object, the raw DSM / cloud maxima; see proxy_builder.h).
 //
-// Config section `airspace` (configs/default.yaml):
-//
-// | parameter              | type | default        | meaning                                      |
-// |------------------------|------|----------------|----------------------------------------------|
-// | model                  | text | min_distance   | min_distance (this model) or height_map (§4.1)|
-// | min_distance_m         | real | 2.5            | minimum distance to any proxy surface        |
-// | ceiling_above_ground_m | real | 120            | highest flight altitude above ground         |
-// | floor_above_ground_m   | real | 2.5            | lowest flight altitude above ground          |
-// | bounds_margin_m        | real | 10             | airspace extends this far beyond the footprint|
-// | ground_window_m        | real | 50             | ground: opening of the top surface, window of this half-width; 0: the top surface |
+// Config section `airspace` (configs/default.yaml): airspace_limits.h; docs/parameters.md lists it.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "reconplan/airspace/airspace.h"
+#include "reconplan/airspace/airspace_limits.h"
 #include "reconplan/airspace/ground_model.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/geometry/mesh.h"
@@ -37,13 +29,8 @@
 
 namespace reconplan {
 
-struct MinDistanceAirspaceOptions {
-  double min_distance_m = 2.5;          ///< minimum distance to any surface of the proxy
-  double ceiling_above_ground_m = 120;  ///< highest altitude above the ground below
-  double floor_above_ground_m = 2.5;    ///< lowest altitude above the ground below
-  double bounds_margin_m = 10;          ///< growth of the proxy footprint
-  double ground_cell_m = 5;             ///< resolution of the ground height grid (estimated ground)
-  double ground_window_m = 50;          ///< half-width of the opening window of the estimated ground
+struct MinDistanceAirspaceOptions : AirspaceLimits {
+  double ground_cell_m = 5;  ///< resolution of the ground height grid (estimated ground; not a config key)
 
   /// Throws ConfigError naming the bad field (negative distances, floor ≥ ceiling, ...).
   void check() const;

@@ -25,40 +25,35 @@ double rect_distance(const Vec2d& p, double x0, double y0, double x1, double y1)
 
 }  // namespace
 
-void HeightMapAirspaceOptions::check() const {
-  auto bad = [](const std::string& field, const std::string& why) {
-    throw ConfigError("airspace (height_map): " + field + " " + why);
-  };
-  if (!(min_distance_m >= 0) || !std::isfinite(min_distance_m)) bad("min_distance_m", "must be a finite value >= 0");
-  if (!(ceiling_above_ground_m > 0)) bad("ceiling_above_ground_m", "must be > 0");
-  if (!(floor_above_ground_m >= 0)) bad("floor_above_ground_m", "must be >= 0");
-  if (floor_above_ground_m >= ceiling_above_ground_m)
-    bad("floor_above_ground_m", "must be below ceiling_above_ground_m (" + std::to_string(ceiling_above_ground_m) + ")");
-  if (!(bounds_margin_m >= 0)) bad("bounds_margin_m", "must be >= 0");
-  if (!(cell_size_m >= 0)) bad("height_map_cell_m", "must be >= 0 (0: automatic)");
-  if (!(ground_window_m >= 0)) bad("ground_window_m", "must be >= 0");
+namespace {
+
+// The limits come from airspace_limits_schema(); these two keys are the model's own.
+const OptionSchema<HeightMapAirspaceOptions>& height_map_option_schema() {
+  static const OptionSchema<HeightMapAirspaceOptions> schema = [] {
+    using O = HeightMapAirspaceOptions;
+    OptionSchema<O> s;
+    s.include(airspace_limits_schema());
+    s.field("height_map_cell_m", &O::cell_size_m).range(0.0, 1000.0).with_unit("m")
+        .describe("height_map model: airspace grid cell; 0 = max(proxy cell, min_distance_m / 5)");
+    s.field("geofence_file", &O::geofence_file)
+        .describe("height_map model: GeoJSON polygons with property kind = include/exclude, in the input's coordinates");
+    return s;
+  }();
+  return schema;
 }
 
+}  // namespace
+
+void HeightMapAirspaceOptions::check() const { height_map_option_schema().check(*this, "airspace (height_map)"); }
+
 void add_height_map_airspace_parameters(ParameterSchema& schema) {
-  schema.real("height_map_cell_m", 0.0).range(0.0, 1000.0).with_unit("m")
-      .describe("height_map model: airspace grid cell; 0 = max(proxy cell, min_distance_m / 5)");
-  schema.text("geofence_file", "")
-      .describe("height_map model: GeoJSON polygons with property kind = include/exclude, in the input's coordinates");
+  for (const ParamSpec& spec : height_map_option_schema().schema().specs()) {
+    if (!schema.find(spec.name)) schema.append(spec);
+  }
 }
 
 HeightMapAirspaceOptions height_map_airspace_options(const ParameterSet& params) {
-  HeightMapAirspaceOptions o;
-  o.min_distance_m = params.get_real("min_distance_m");
-  o.ceiling_above_ground_m = params.get_real("ceiling_above_ground_m");
-  o.floor_above_ground_m = params.get_real("floor_above_ground_m");
-  o.bounds_margin_m = params.get_real("bounds_margin_m");
-  o.cell_size_m = params.get_real("height_map_cell_m");
-  o.ground_window_m = params.get_real("ground_window_m");
-  o.geofence_file = params.get_string("geofence_file");
-  if (o.floor_above_ground_m >= o.ceiling_above_ground_m)
-    params.fail("floor_above_ground_m", "floor_above_ground_m must be below ceiling_above_ground_m");
-  o.check();
-  return o;
+  return height_map_option_schema().read(params);
 }
 
 HeightMapAirspace::HeightMapAirspace(const HeightMap& surface, const HeightMapAirspaceOptions& options, Geofence geofence)

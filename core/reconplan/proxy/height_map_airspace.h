@@ -21,22 +21,13 @@
 // segment crosses (cells it only touches at a border count too) and checks the segment's height
 // range in each against [lower, ceiling], plus the geofence.
 //
-// Config section `airspace` with `model: height_map` (parameters shared with the min-distance
-// model are declared by airspace_schema(); add_height_map_airspace_parameters adds the rest):
-//
-// | parameter              | type | default | meaning                                              |
-// |------------------------|------|---------|------------------------------------------------------|
-// | min_distance_m         | real | 2.5     | radius of the ball the height map is dilated with    |
-// | ceiling_above_ground_m | real | 120     | highest altitude above ground                        |
-// | floor_above_ground_m   | real | 2.5     | lowest altitude above ground (0: the dilation only)  |
-// | bounds_margin_m        | real | 10      | growth of the height map's extent                    |
-// | height_map_cell_m      | real | 0       | airspace grid cell; 0: max(proxy cell, min_distance/5)|
-// | ground_window_m        | real | 50      | ground = opening of the surface, this half-width     |
-// | geofence_file          | text | ""      | GeoJSON polygons with "kind": include / exclude      |
+// Config section `airspace` with `model: height_map`: the limits shared with the min-distance
+// model (airspace_limits.h) and height_map_cell_m, geofence_file; docs/parameters.md lists them.
 #include <filesystem>
 #include <vector>
 
 #include "reconplan/airspace/airspace.h"
+#include "reconplan/airspace/airspace_limits.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/geometry/mesh.h"
 #include "reconplan/proxy/geofence.h"
@@ -44,13 +35,8 @@
 
 namespace reconplan::proxy {
 
-struct HeightMapAirspaceOptions {
-  double min_distance_m = 2.5;          ///< radius of the dilation ball
-  double ceiling_above_ground_m = 120;  ///< highest altitude above ground (common legal limit)
-  double floor_above_ground_m = 2.5;    ///< lowest altitude above ground
-  double bounds_margin_m = 10;          ///< growth of the height map's extent
+struct HeightMapAirspaceOptions : AirspaceLimits {
   double cell_size_m = 0;               ///< airspace grid cell; 0: max(proxy cell, min_distance/5)
-  double ground_window_m = 50;          ///< half-width of the window of the ground's opening
   std::filesystem::path geofence_file;  ///< GeoJSON; empty: no geofence
 
   /// Throws ConfigError naming the bad field.

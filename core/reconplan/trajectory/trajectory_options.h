@@ -1,17 +1,8 @@
 #pragma once
-// Options of the trajectory stage and of the flight split, with their config sections:
-//
-// trajectory:                       | flights:
-//   sample_spacing_m: 0.5           |   max_flight_time_s: 480   (8 minutes, §6.3)
-//   max_reroute_iterations: 6       |   image_interval_s: 2
-//   polyline_fallback: true         |   vehicle: generic         (speeds and yaw rate, see vehicle.h)
-//   route_resolution_m: 2           |   max_speed_mps / climb_speed_mps / descent_speed_mps /
-//   waypoint_tolerance_m: 1         |     yaw_rate_deg_s: the preset's unless given
-//   vertical_takeoff: true          |   time_model: vehicle      (or t1, the paper's)
-//                                   |   waypoint_hold_s: 1       (settle time at each view)
-//                                   |   acceptance_radius_m: 0.5
-//                                   |   home: auto               (or [x, y, z] in ENU metres)
-// The gimbal (pitch range, tilt rate) is the camera's: callers copy it into FlightOptions::gimbal.
+// Options of the trajectory stage (config section `trajectory`) and of the flight split
+// (`flights`); their keys, defaults and ranges are declared once in trajectory_options.cpp and
+// listed in docs/parameters.md. flights.home is `auto` or [x, y, z] in ENU metres. The gimbal
+// (pitch range, tilt rate) is the camera's: callers copy it into FlightOptions::gimbal.
 #include <optional>
 
 #include "reconplan/camera/gimbal.h"
@@ -36,7 +27,7 @@ struct TrajectoryOptions {
   /// Take off and land vertically above home (when that column is safe).
   bool vertical_takeoff = true;
 
-  /// Throws ConfigError naming the bad field.
+  /// Throws ConfigError naming the bad field (ranges from the schema).
   void check() const;
   static ParameterSchema schema();
   /// Binds the `trajectory` section (null: defaults).
