@@ -66,7 +66,8 @@ TEST(OptionSchema, DefaultsComeFromTheMemberInitialisers) {
 }
 
 TEST(OptionSchema, BindsEveryMember) {
-  const Example e = bind("restarts: 3\nbudget: 12\nhi_m: 9\nverbose: true\nplanner: PRMstar\nmode: fast\nweight: 0.5\n");
+  const Example e =
+      bind("restarts: 3\nbudget: 12\nhi_m: 9\nverbose: true\nplanner: PRMstar\nmode: fast\nweight: 0.5\n");
   EXPECT_EQ(e.restarts, 3);
   EXPECT_EQ(e.budget, 12u);
   EXPECT_DOUBLE_EQ(e.hi_m, 9.0);
@@ -84,8 +85,9 @@ TEST(OptionSchema, ErrorsNameTheLocationTheKeyAndTheRange) {
             "x.yaml:1:11: tour 'x': parameter 'restarts': 0 is out of range [1, 10000] (use a value in [1, 10000])");
   EXPECT_EQ(bind_error("fraction: 0\n"),
             "x.yaml:1:11: tour 'x': parameter 'fraction': 0 is out of range (0, 1] (use a value in (0, 1])");
-  EXPECT_NE(bind_error("restart: 3\n").find("x.yaml:1:1: tour 'x': unknown parameter 'restart' (did you mean 'restarts'?)"),
-            std::string::npos);
+  EXPECT_NE(
+      bind_error("restart: 3\n").find("x.yaml:1:1: tour 'x': unknown parameter 'restart' (did you mean 'restarts'?)"),
+      std::string::npos);
   EXPECT_NE(bind_error("mode: fasst\n").find("did you mean 'fast'?"), std::string::npos);
   EXPECT_EQ(bind_error("lo_m: 7\nhi_m: 6\n"), "x.yaml:1:7: tour 'x': lo_m (7.000000) must be below hi_m");
   // Unsigned members take no negative values, narrower ones no values beyond their type.
@@ -100,7 +102,8 @@ TEST(OptionSchema, ChecksOptionsBuiltInCode) {
     example_schema().check(e, "tour 'x'");
     ADD_FAILURE() << "an out-of-range nested member passed";
   } catch (const ConfigError& error) {
-    EXPECT_EQ(std::string(error.what()), "tour 'x': parameter 'weight': 2 is out of range [0, 1] (use a value in [0, 1])");
+    EXPECT_EQ(std::string(error.what()),
+              "tour 'x': parameter 'weight': 2 is out of range [0, 1] (use a value in [0, 1])");
   }
   e = Example{};
   e.hi_m = std::numeric_limits<double>::infinity();

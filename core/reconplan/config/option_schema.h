@@ -38,10 +38,14 @@ namespace detail {
 // std::filesystem::path, std::vector<double>.
 template <class T>
 constexpr ParamType param_type_of() {
-  if constexpr (std::is_same_v<T, bool>) return ParamType::Bool;
-  else if constexpr (std::is_integral_v<T>) return ParamType::Int;
-  else if constexpr (std::is_floating_point_v<T>) return ParamType::Real;
-  else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, std::filesystem::path>) return ParamType::String;
+  if constexpr (std::is_same_v<T, bool>)
+    return ParamType::Bool;
+  else if constexpr (std::is_integral_v<T>)
+    return ParamType::Int;
+  else if constexpr (std::is_floating_point_v<T>)
+    return ParamType::Real;
+  else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, std::filesystem::path>)
+    return ParamType::String;
   else {
     static_assert(std::is_same_v<T, std::vector<double>>, "OptionSchema: unsupported member type");
     return ParamType::RealList;
@@ -50,21 +54,32 @@ constexpr ParamType param_type_of() {
 
 template <class T>
 ParamValue to_param_value(const T& value) {
-  if constexpr (std::is_same_v<T, bool>) return value;
-  else if constexpr (std::is_integral_v<T>) return static_cast<std::int64_t>(value);
-  else if constexpr (std::is_floating_point_v<T>) return static_cast<double>(value);
-  else if constexpr (std::is_same_v<T, std::filesystem::path>) return value.string();
-  else return value;
+  if constexpr (std::is_same_v<T, bool>)
+    return value;
+  else if constexpr (std::is_integral_v<T>)
+    return static_cast<std::int64_t>(value);
+  else if constexpr (std::is_floating_point_v<T>)
+    return static_cast<double>(value);
+  else if constexpr (std::is_same_v<T, std::filesystem::path>)
+    return value.string();
+  else
+    return value;
 }
 
 template <class T>
 T from_param_value(const ParameterSet& params, const std::string& name) {
-  if constexpr (std::is_same_v<T, bool>) return params.get_bool(name);
-  else if constexpr (std::is_integral_v<T>) return static_cast<T>(params.get_int(name));
-  else if constexpr (std::is_floating_point_v<T>) return static_cast<T>(params.get_real(name));
-  else if constexpr (std::is_same_v<T, std::string>) return params.get_string(name);
-  else if constexpr (std::is_same_v<T, std::filesystem::path>) return std::filesystem::path(params.get_string(name));
-  else return params.get_real_list(name);
+  if constexpr (std::is_same_v<T, bool>)
+    return params.get_bool(name);
+  else if constexpr (std::is_integral_v<T>)
+    return static_cast<T>(params.get_int(name));
+  else if constexpr (std::is_floating_point_v<T>)
+    return static_cast<T>(params.get_real(name));
+  else if constexpr (std::is_same_v<T, std::string>)
+    return params.get_string(name);
+  else if constexpr (std::is_same_v<T, std::filesystem::path>)
+    return std::filesystem::path(params.get_string(name));
+  else
+    return params.get_real_list(name);
 }
 
 }  // namespace detail
@@ -75,16 +90,40 @@ class OptionSchema {
   /// Fluent constraints of the entry just declared (valid until the next declaration).
   class Field {
    public:
-    Field& min(double v) { spec_->min(v); return *this; }
-    Field& max(double v) { spec_->max(v); return *this; }
-    Field& range(double lo, double hi) { spec_->range(lo, hi); return *this; }
-    Field& above(double v) { spec_->above(v); return *this; }
-    Field& one_of(std::vector<std::string> values) { spec_->one_of(std::move(values)); return *this; }
-    Field& with_unit(std::string u) { spec_->with_unit(std::move(u)); return *this; }
-    Field& describe(std::string d) { spec_->describe(std::move(d)); return *this; }
+    Field& min(double v) {
+      spec_->min(v);
+      return *this;
+    }
+    Field& max(double v) {
+      spec_->max(v);
+      return *this;
+    }
+    Field& range(double lo, double hi) {
+      spec_->range(lo, hi);
+      return *this;
+    }
+    Field& above(double v) {
+      spec_->above(v);
+      return *this;
+    }
+    Field& one_of(std::vector<std::string> values) {
+      spec_->one_of(std::move(values));
+      return *this;
+    }
+    Field& with_unit(std::string u) {
+      spec_->with_unit(std::move(u));
+      return *this;
+    }
+    Field& describe(std::string d) {
+      spec_->describe(std::move(d));
+      return *this;
+    }
     /// The member keeps what earlier entries set unless the key is given (a preset's value that a
     /// key overrides); the documented default is the member's initialiser.
-    Field& if_given() { *if_given_ = true; return *this; }
+    Field& if_given() {
+      *if_given_ = true;
+      return *this;
+    }
 
    private:
     friend class OptionSchema;
@@ -106,24 +145,24 @@ class OptionSchema {
     Options defaults{};
     ParamSpec& spec = add_spec(name, detail::param_type_of<T>(), detail::to_param_value(access(defaults)));
     if constexpr (std::is_unsigned_v<T> && !std::is_same_v<T, bool>) spec.min_value = 0.0;
-    bindings_.push_back(Binding{
-        [access, name](const ParameterSet& p, Options& o) {
-          if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
-            // The parameter is an int64; a narrower member cannot hold every value.
-            const std::int64_t v = p.get_int(name);
-            if (!std::in_range<T>(v)) {
-              p.fail(name, "parameter '" + name + "': " + std::to_string(v) + " does not fit (use a value in [" +
-                               std::to_string(std::numeric_limits<T>::min()) + ", " +
-                               std::to_string(std::numeric_limits<T>::max()) + "])");
-            }
-          }
-          access(o) = detail::from_param_value<T>(p, name);
-        },
-        [access](const Options& o) {
-          Options copy = o;
-          return std::optional<ParamValue>(detail::to_param_value(access(copy)));
-        },
-        false});
+    bindings_.push_back(Binding{[access, name](const ParameterSet& p, Options& o) {
+                                  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+                                    // The parameter is an int64; a narrower member cannot hold every value.
+                                    const std::int64_t v = p.get_int(name);
+                                    if (!std::in_range<T>(v)) {
+                                      p.fail(name, "parameter '" + name + "': " + std::to_string(v) +
+                                                       " does not fit (use a value in [" +
+                                                       std::to_string(std::numeric_limits<T>::min()) + ", " +
+                                                       std::to_string(std::numeric_limits<T>::max()) + "])");
+                                    }
+                                  }
+                                  access(o) = detail::from_param_value<T>(p, name);
+                                },
+                                [access](const Options& o) {
+                                  Options copy = o;
+                                  return std::optional<ParamValue>(detail::to_param_value(access(copy)));
+                                },
+                                false});
     return Field(&spec, &bindings_.back().if_given);
   }
 
@@ -131,7 +170,8 @@ class OptionSchema {
   /// choices and the default is the name of the member's initial value.
   template <class T>
   Field field(const std::string& name, T Options::*member, std::vector<std::pair<std::string, T>> names) {
-    return field(name, [member](Options& o) -> T& { return o.*member; }, std::move(names));
+    return field(
+        name, [member](Options& o) -> T& { return o.*member; }, std::move(names));
   }
   template <class Access, class T, class = std::enable_if_t<std::is_invocable_v<Access, Options&>>>
   Field field(const std::string& name, Access access, std::vector<std::pair<std::string, T>> names) {
@@ -161,6 +201,30 @@ class OptionSchema {
     return Field(&spec, &bindings_.back().if_given);
   }
 
+  /// A member of another type stored as a parameter type: `to(member)` gives the parameter value
+  /// (bool, an integer, double, std::string or std::vector<double>), `from(value)` the member and
+  /// may throw ConfigError, reported at the key (e.g. a list of three numbers for a Vec3d).
+  template <class Access, class To, class From>
+  Field converted(const std::string& name, Access access, To to, From from) {
+    using T = std::remove_reference_t<std::invoke_result_t<Access, Options&>>;
+    using Stored = std::decay_t<std::invoke_result_t<To, const T&>>;
+    Options defaults{};
+    ParamSpec& spec = add_spec(name, detail::param_type_of<Stored>(), detail::to_param_value(to(access(defaults))));
+    bindings_.push_back(Binding{[access, from, name](const ParameterSet& p, Options& o) {
+                                  try {
+                                    access(o) = from(detail::from_param_value<Stored>(p, name));
+                                  } catch (const ConfigError& e) {
+                                    p.fail(name, e.what());
+                                  }
+                                },
+                                [access, to](const Options& o) {
+                                  Options copy = o;
+                                  return std::optional<ParamValue>(detail::to_param_value(to(access(copy))));
+                                },
+                                false});
+    return Field(&spec, &bindings_.back().if_given);
+  }
+
   /// A member set from a name through `from_name` (a preset): the choices are declared with
   /// one_of, the default is `default_name`. Not checked by check() (any value may be built in code).
   template <class Access, class FromName>
@@ -180,9 +244,9 @@ class OptionSchema {
     for (std::size_t i = 0; i < base.bindings_.size(); ++i) {
       const auto& b = base.bindings_[i];
       schema_.append(base.schema_.specs()[i]);
-      bindings_.push_back(Binding{[read = b.read](const ParameterSet& p, Options& o) { read(p, static_cast<Base&>(o)); },
-                                  [value = b.value](const Options& o) { return value(static_cast<const Base&>(o)); },
-                                  b.if_given});
+      bindings_.push_back(
+          Binding{[read = b.read](const ParameterSet& p, Options& o) { read(p, static_cast<Base&>(o)); },
+                  [value = b.value](const Options& o) { return value(static_cast<const Base&>(o)); }, b.if_given});
     }
     for (const auto& r : base.rules_) {
       rules_.push_back(Rule{r.key, [v = r.violation](const Options& o) { return v(static_cast<const Base&>(o)); }});
@@ -234,7 +298,8 @@ class OptionSchema {
   }
 
  private:
-  template <class Other> friend class OptionSchema;
+  template <class Other>
+  friend class OptionSchema;
   struct Binding {
     std::function<void(const ParameterSet&, Options&)> read;
     std::function<std::optional<ParamValue>(const Options&)> value;  ///< none: not checked
