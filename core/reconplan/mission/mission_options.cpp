@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "reconplan/config/parameters.h"
+#include "reconplan/config/option_schema.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -12,6 +12,35 @@ std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
   return out;
+}
+
+// The scalar keys; formats (a list) and geodetic_origin (a map) are read in from_config.
+const OptionSchema<MissionOptions>& mission_option_schema() {
+  static const OptionSchema<MissionOptions> schema = [] {
+    using O = MissionOptions;
+    using Flavours = std::vector<std::string>;
+    OptionSchema<O> s;
+    s.field("flavour", &O::flavours,
+            std::vector<std::pair<std::string, Flavours>>{
+                {"px4", {"px4"}}, {"ardupilot", {"ardupilot"}}, {"both", {"px4", "ardupilot"}}})
+        .describe("QGroundControl plan flavour");
+    s.field("colmap_image_extension", &O::colmap_image_extension)
+        .one_of({".jpg", ".JPG", ".jpeg", ".JPEG", ".png", ".PNG", ".tif", ".TIF", ".tiff", ".TIFF", ".dng", ".DNG"})
+        .describe("extension of the photo files named in colmap/images.txt (view_NNNNN<extension>)");
+    s.field("vertical_datum", &O::vertical_datum)
+        .describe("heights of an input whose CRS has no vertical datum (and of geodetic_origin.h): auto (EGM96 for a "
+                  "CRS, ellipsoidal for geodetic_origin), ellipsoidal, egm96, egm2008 or EPSG:<vertical CRS code>");
+    s.rule("vertical_datum", [](const O& o) {
+      try {
+        check_vertical_datum(o.vertical_datum);
+      } catch (const ConfigError& e) {
+        return std::string(e.what());
+      }
+      return std::string();
+    });
+    return s;
+  }();
+  return schema;
 }
 
 }  // namespace
@@ -46,26 +75,10 @@ void MissionOptions::check() const {
   check_vertical_datum(vertical_datum);
 }
 
+ParameterSchema MissionOptions::schema() { return mission_option_schema().schema(); }
+
 MissionOptions MissionOptions::from_config(const ConfigNode& section) {
-  ParameterSchema schema;
-  schema.text("flavour", "px4").one_of({"px4", "ardupilot", "both"}).describe("QGroundControl plan flavour");
-  schema.text("colmap_image_extension", ".jpg")
-      .one_of({".jpg", ".JPG", ".jpeg", ".JPEG", ".png", ".PNG", ".tif", ".TIF", ".tiff", ".TIFF", ".dng", ".DNG"})
-      .describe("extension of the photo files named in colmap/images.txt (view_NNNNN<extension>)");
-  schema.text("vertical_datum", "auto")
-      .describe("heights of an input whose CRS has no vertical datum (and of geodetic_origin.h): auto (EGM96 for a "
-                "CRS, ellipsoidal for geodetic_origin), ellipsoidal, egm96, egm2008 or EPSG:<vertical CRS code>");
-  const ParameterSet params = bind_parameters(schema, section, "mission", {"geodetic_origin", "formats"});
-  MissionOptions o;
-  const std::string flavour = params.get_string("flavour");
-  o.flavours = flavour == "both" ? std::vector<std::string>{"px4", "ardupilot"} : std::vector<std::string>{flavour};
-  o.colmap_image_extension = params.get_string("colmap_image_extension");
-  o.vertical_datum = params.get_string("vertical_datum");
-  try {
-    check_vertical_datum(o.vertical_datum);
-  } catch (const ConfigError& e) {
-    params.fail("vertical_datum", e.what());
-  }
+  MissionOptions o = mission_option_schema().bind(section, "mission", {"geodetic_origin", "formats"});
   if (!section.is_map()) return o;
 
   if (const ConfigNode* formats = section.find("formats")) {

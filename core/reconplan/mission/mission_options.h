@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "reconplan/config/config_node.h"
+#include "reconplan/config/parameters.h"
 #include "reconplan/mission/geodetic.h"
 
 namespace reconplan {
@@ -35,6 +36,8 @@ struct MissionOptions {
 
   /// Throws ConfigError naming the bad field.
   void check() const;
+  /// The scalar keys (formats and geodetic_origin are read separately).
+  static ParameterSchema schema();
   /// Binds the `mission` section (null: defaults); errors carry file:line:col.
   static MissionOptions from_config(const ConfigNode& section);
 };

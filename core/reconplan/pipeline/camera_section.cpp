@@ -4,36 +4,49 @@
 #include <cmath>
 #include <cstdio>
 
+#include "reconplan/config/option_schema.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
 
-ParameterSchema camera_schema() {
-  ParameterSchema s;
-  s.text("preset", "sony-nex7").one_of(camera_preset_names()).describe("camera preset the fields below modify");
-  // 0 keeps the preset's value: the schema cannot express "optional" for numbers otherwise.
-  // The upper bounds are physical: medium format sensors are 44-54 mm wide, and no drone
-  // camera has a 2 m lens or a 100000 px wide image. A value beyond them is a unit mistake.
-  s.real("sensor_width_mm", 0.0).range(0.0, 100.0).with_unit("mm").describe("sensor width (0: preset)");
-  s.real("sensor_height_mm", 0.0).range(0.0, 100.0).with_unit("mm").describe("sensor height (0: preset)");
-  s.real("focal_length_mm", 0.0).range(0.0, 2000.0).with_unit("mm").describe("focal length (0: preset)");
-  s.integer("width_px", 0).range(0, 100000).with_unit("px").describe("image width (0: preset)");
-  s.integer("height_px", 0).range(0, 100000).with_unit("px").describe("image height (0: preset)");
-  const Gimbal g;
-  s.real("min_gimbal_pitch_deg", g.min_pitch_deg).range(-90, 90).with_unit("deg")
-      .describe("lowest gimbal pitch (default: the preset's; -90 = nadir)");
-  s.real("max_gimbal_pitch_deg", g.max_pitch_deg).range(-90, 90).with_unit("deg")
-      .describe("highest gimbal pitch (default: the preset's); mission pitches are clamped to the range");
-  s.real("gimbal_rate_deg_s", g.rate_deg_s).range(1, 720).with_unit("deg/s")
-      .describe("gimbal tilt rate (default: the preset's)");
-  return s;
+namespace {
+
+const OptionSchema<CameraSection>& camera_option_schema() {
+  static const OptionSchema<CameraSection> schema = [] {
+    using O = CameraSection;
+    OptionSchema<O> s;
+    s.field("preset", &O::preset).one_of(camera_preset_names()).describe("camera preset the fields below modify");
+    // 0 keeps the preset's value: the schema cannot express "optional" for numbers otherwise.
+    // The upper bounds are physical: medium format sensors are 44-54 mm wide, and no drone
+    // camera has a 2 m lens or a 100000 px wide image. A value beyond them is a unit mistake.
+    s.field("sensor_width_mm", &O::sensor_width_mm).range(0.0, 100.0).with_unit("mm").describe("sensor width (0: preset)");
+    s.field("sensor_height_mm", &O::sensor_height_mm).range(0.0, 100.0).with_unit("mm")
+        .describe("sensor height (0: preset)");
+    s.field("focal_length_mm", &O::focal_length_mm).range(0.0, 2000.0).with_unit("mm")
+        .describe("focal length (0: preset)");
+    s.field("width_px", &O::width_px).range(0, 100000).with_unit("px").describe("image width (0: preset)");
+    s.field("height_px", &O::height_px).range(0, 100000).with_unit("px").describe("image height (0: preset)");
+    s.field("min_gimbal_pitch_deg", [](O& o) -> double& { return o.gimbal.min_pitch_deg; }).range(-90, 90)
+        .with_unit("deg").describe("lowest gimbal pitch (default: the preset's; -90 = nadir)");
+    s.field("max_gimbal_pitch_deg", [](O& o) -> double& { return o.gimbal.max_pitch_deg; }).range(-90, 90)
+        .with_unit("deg").describe("highest gimbal pitch (default: the preset's); mission pitches are clamped to the range");
+    s.field("gimbal_rate_deg_s", [](O& o) -> double& { return o.gimbal.rate_deg_s; }).range(1, 720)
+        .with_unit("deg/s").describe("gimbal tilt rate (default: the preset's)");
+    return s;
+  }();
+  return schema;
 }
 
+}  // namespace
+
+ParameterSchema camera_schema() { return camera_option_schema().schema(); }
+
 Gimbal gimbal_from_parameters(const ParameterSet& params) {
-  Gimbal gimbal = gimbal_preset(params.get_string("preset"));
-  if (params.was_given("min_gimbal_pitch_deg")) gimbal.min_pitch_deg = params.get_real("min_gimbal_pitch_deg");
-  if (params.was_given("max_gimbal_pitch_deg")) gimbal.max_pitch_deg = params.get_real("max_gimbal_pitch_deg");
-  if (params.was_given("gimbal_rate_deg_s")) gimbal.rate_deg_s = params.get_real("gimbal_rate_deg_s");
+  const CameraSection section = camera_option_schema().read(params);
+  Gimbal gimbal = gimbal_preset(section.preset);
+  if (params.was_given("min_gimbal_pitch_deg")) gimbal.min_pitch_deg = section.gimbal.min_pitch_deg;
+  if (params.was_given("max_gimbal_pitch_deg")) gimbal.max_pitch_deg = section.gimbal.max_pitch_deg;
+  if (params.was_given("gimbal_rate_deg_s")) gimbal.rate_deg_s = section.gimbal.rate_deg_s;
   try {
     gimbal.check();
   } catch (const Error& e) {
@@ -43,21 +56,19 @@ Gimbal gimbal_from_parameters(const ParameterSet& params) {
 }
 
 Camera camera_from_parameters(const ParameterSet& params) {
-  Camera camera = camera_preset(params.get_string("preset"));
-  auto override_real = [&](const char* name, double& field) {
-    if (params.get_real(name) > 0.0) field = params.get_real(name);
+  const CameraSection section = camera_option_schema().read(params);
+  Camera camera = camera_preset(section.preset);
+  auto override = [](auto given, auto& field) {
+    if (given > 0) field = given;
   };
-  auto override_int = [&](const char* name, int& field) {
-    if (params.get_int(name) > 0) field = static_cast<int>(params.get_int(name));
-  };
-  override_real("sensor_width_mm", camera.sensor_width_mm);
-  override_real("sensor_height_mm", camera.sensor_height_mm);
-  override_real("focal_length_mm", camera.focal_length_mm);
-  override_int("width_px", camera.width_px);
-  override_int("height_px", camera.height_px);
+  override(section.sensor_width_mm, camera.sensor_width_mm);
+  override(section.sensor_height_mm, camera.sensor_height_mm);
+  override(section.focal_length_mm, camera.focal_length_mm);
+  override(section.width_px, camera.width_px);
+  override(section.height_px, camera.height_px);
   if (params.was_given("sensor_width_mm") || params.was_given("focal_length_mm") ||
       params.was_given("width_px") || params.was_given("height_px") || params.was_given("sensor_height_mm")) {
-    camera.name = params.get_string("preset") + " (modified)";
+    camera.name = section.preset + " (modified)";
   }
   try {
     camera.check();

@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "reconplan/config/option_schema.h"
 #include "reconplan/engine/engine_config.h"
 #include "reconplan/geometry/samples.h"
 #include "reconplan/geometry/samples_observable.h"
@@ -12,21 +13,35 @@
 
 namespace reconplan {
 
+namespace {
+
+const OptionSchema<SamplingOptions>& sampling_option_schema() {
+  static const OptionSchema<SamplingOptions> schema = [] {
+    using O = SamplingOptions;
+    OptionSchema<O> s;
+    s.field("density_per_m2", &O::density_per_m2).range(1e-6, 1e6).with_unit("1/m2")
+        .describe("surface samples per m2 of proxy");
+    s.field("observable_only", &O::observable_only)
+        .describe("leave out samples no camera can see (inside or under other geometry: ground under buildings, "
+                  "shared walls)");
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace
+
 ParameterSchema sampling_schema() {
-  ParameterSchema s;
-  s.real("density_per_m2", 25.0).range(1e-6, 1e6).with_unit("1/m2").describe("surface samples per m2 of proxy");
+  ParameterSchema s = sampling_option_schema().schema();
+  // Not a member's default: 0 stands for the top-level seed, resolved in sampling_options().
   s.integer("seed", 0).min(0).describe("seed of the stratified sampling; 0: the top-level seed");
-  s.boolean("observable_only", true)
-      .describe("leave out samples no camera can see (inside or under other geometry: ground under buildings, shared walls)");
   return s;
 }
 
 SamplingOptions sampling_options(const ParameterSet& p, std::uint64_t fallback_seed) {
-  SamplingOptions o;
-  o.density_per_m2 = p.get_real("density_per_m2");
+  SamplingOptions o = sampling_option_schema().read(p);
   const auto seed = p.get_int("seed");
   o.seed = seed > 0 ? static_cast<std::uint64_t>(seed) : fallback_seed;
-  o.observable_only = p.get_bool("observable_only");
   return o;
 }
 

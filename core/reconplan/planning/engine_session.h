@@ -4,13 +4,7 @@
 // points to, so keep it alive (and at a fixed address: it is handed out as unique_ptr) while the
 // backend is used.
 //
-// The `sampling` config section:
-//
-// | key            | type | default | meaning                                                  |
-// |----------------|------|---------|----------------------------------------------------------|
-// | density_per_m2 | real | 25      | surface samples per m² of proxy (§4.3)                     |
-// | seed           | int  | 0       | seed of the stratified sampling; 0: the top-level `seed`   |
-// | observable_only| bool | true    | leave out samples no camera can see (samples_observable.h) |
+// The `sampling` config section: SamplingOptions (docs/parameters.md lists its keys).
 #include <cstdint>
 #include <memory>
 #include <string>

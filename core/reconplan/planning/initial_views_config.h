@@ -1,19 +1,22 @@
 #pragma once
-// The `initial_views` config section:
-//
-// | key             | type | default    | meaning                                                    |
-// |-----------------|------|------------|------------------------------------------------------------|
-// | pattern         | text | nadir_grid | nadir_grid, oblique_grid (paper Fig. 11) or uniform (nadir) |
-// | count           | int  | 0          | views of oblique_grid / uniform; 0: as many as the nadir grid |
-// | altitude_m      | real | 25         | above the proxy's ground                                   |
-// | target_gsd_m    | real | 0          | > 0: the altitude whose nadir GSD this is (overrides altitude_m) |
-// | forward_overlap | real | 0.8        | nadir grid overlap along the flight lines                  |
-// | side_overlap    | real | 0.8        | nadir grid overlap between flight lines                    |
+// The `initial_views` config section (docs/parameters.md lists its keys).
+#include <cstdint>
+#include <string>
+
+#include "reconplan/config/option_schema.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/planning/initial_views.h"
 
 namespace reconplan {
 
+/// The nadir grid's keys (also the `nadir_grid` optimizer's parameters).
+const OptionSchema<NadirGridOptions>& nadir_grid_option_schema();
+
+struct InitialViewsOptions : NadirGridOptions {
+  std::string pattern = "nadir_grid";  ///< nadir_grid, oblique_grid (paper Fig. 11) or uniform (nadir)
+  std::uint64_t count = 0;             ///< views of oblique_grid / uniform; 0: as many as the nadir grid
+};
+const OptionSchema<InitialViewsOptions>& initial_views_option_schema();
 ParameterSchema initial_views_schema();
 
 /// The initial network the bound section describes over `area`, moved into `airspace` if given.

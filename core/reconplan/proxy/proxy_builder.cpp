@@ -10,6 +10,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "reconplan/config/option_schema.h"
 #include "reconplan/geometry/mesh_io.h"
 #include "reconplan/io/point_cloud_io.h"
 #include "reconplan/proxy/cityjson_reader.h"
@@ -320,111 +321,117 @@ const char* proxy_source_name(ProxySource source) {
   return "?";
 }
 
-void ProxyOptions::check() const {
-  auto bad = [](const std::string& field, const std::string& why) { throw ConfigError("proxy: " + field + " " + why); };
-  if (!crs_offset.allFinite()) bad("crs_offset", "must be three finite numbers");
-  if (crs_offset != Vec3d::Zero() && source != ProxySource::Mesh && source != ProxySource::PointCloud)
-    bad("crs_offset", "applies to mesh and point_cloud inputs only (a dsm or cityjson is in CRS coordinates)");
-  if (source != ProxySource::NadirCapture && path.empty())
-    bad("path", std::string("is required for source ") + proxy_source_name(source));
-  if (!(cell_size_m >= 0)) bad("cell_size_m", "must be >= 0 (0: automatic)");
-  if (!(gsd_m >= 0)) bad("gsd_m", "must be >= 0 (0: automatic)");
-  if (!(discontinuity_m >= 0)) bad("discontinuity_m", "must be >= 0 (0: three cells)");
-  if (!(ground_margin_m >= 0)) bad("ground_margin_m", "must be >= 0");
-  if (max_cells < 1) bad("max_cells", "must be >= 1");
-  if (!(target_buffer_m >= 0)) bad("target_buffer_m", "must be >= 0 (0: no buffer)");
-  if (target_buffer_m > 0 && source != ProxySource::CityJson)
-    bad("target_buffer_m", "applies to cityjson models (their objects); for other inputs set area_of_interest");
-  if (target_buffer_m > 0 && !area_of_interest.empty())
-    bad("target_buffer_m", "and area_of_interest are both set; choose one");
-  if (targets.empty()) bad("targets", "must name at least one type (e.g. Building, or all)");
+namespace {
+
+std::string join_targets(const std::vector<std::string>& targets) {
+  std::string out;
+  for (const auto& t : targets) out += (out.empty() ? "" : ",") + t;
+  return out;
 }
 
-ParameterSchema proxy_schema() {
-  ParameterSchema s;
-  std::vector<std::string> names;
-  for (const auto& n : kSources) names.emplace_back(n.name);
-  s.text("source", "nadir_capture").one_of(names)
-      .describe("what the proxy is built from: nadir_capture (of the built-in scene), mesh, point_cloud, dsm, cityjson");
-  s.text("path", "").describe("input file for mesh (OBJ/PLY/OFF), point_cloud (PLY or LAS), dsm (GeoTIFF, any GDAL raster), cityjson");
-  s.real("cell_size_m", 0.0).range(0.0, 1000.0).with_unit("m")
-      .describe("height map cell; 0 = 2 x gsd (nadir_capture, point_cloud), the pixel size (dsm), automatic (mesh, cityjson)");
-  s.real("gsd_m", 0.0).range(0.0, 100.0).with_unit("m")
-      .describe("median ground sampling distance of the nadir capture; 0 = 0.1 (nadir_capture) or estimated (point_cloud)");
-  s.text("lod", "").describe("cityjson: level of detail to use (e.g. 2 or 1.2); empty = each building's highest");
-  s.boolean("median_filter", true).describe("3x3 median filter of the height map against outliers");
-  s.boolean("fill_holes", true).describe("fill cells without data from their neighbours");
-  s.real("discontinuity_m", 0.0).range(0.0, 1000.0).with_unit("m")
-      .describe("height step between cells meshed as a vertical wall; 0 = three cells");
-  s.boolean("simplify", true).describe("merge flat regions of the height-map mesh into large polygons");
-  s.boolean("remesh", false).describe("mesh, cityjson: use the height-map proxy of the input instead of the input");
-  s.real("ground_margin_m", 10.0).range(0.0, 10000.0).with_unit("m")
-      .describe("cityjson: the ground plane extends this far beyond the buildings");
-  s.integer("max_cells", 50'000'000).range(1, 2'000'000'000).describe("largest height map allowed (memory guard)");
-  s.text("crs", "").describe("reference system of the input (EPSG:32631, EPSG:32631+5773, a WKT): needed by mesh and "
-                             "point_cloud inputs for lat/lon missions; replaces a dsm's or cityjson's own");
-  s.real_list("crs_offset", {0.0, 0.0, 0.0}).with_unit("m")
-      .describe("mesh, point_cloud: CRS coordinates of the file's (0, 0, 0), for models exported with an offset");
-  s.text("area_of_interest", "")
-      .describe("GeoJSON polygon(s) in the input's CRS or WGS84 lon/lat: samples and initial views inside, obstacles from everywhere");
-  s.real("target_buffer_m", 0.0).range(0.0, 100000.0).with_unit("m")
-      .describe("cityjson: > 0 = the area of interest is the target objects' footprints grown by this");
-  s.text("targets", "Building,Bridge,OtherConstruction")
-      .describe("cityjson: comma-separated object types planning samples (a name matches the types it prefixes; "
-                "ground = the synthetic ground plane; all); every object is an obstacle whatever this says");
-  return s;
-}
-
-ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::path& base_dir) {
-  ProxyOptions o;
-  const std::string& source = params.get_string("source");
-  for (const auto& s : kSources)
-    if (source == s.name) o.source = s.source;
-  const std::string& path = params.get_string("path");
-  if (!path.empty()) {
-    o.path = path;
-    if (o.path.is_relative() && !base_dir.empty()) o.path = base_dir / o.path;
-  }
-  if (o.source != ProxySource::NadirCapture && o.path.empty())
-    params.fail("source", "source '" + source + "' needs `path:` (the input file)");
-  if (o.source == ProxySource::NadirCapture && !path.empty())
-    params.fail("path", "path is given but source is nadir_capture; set source to mesh, point_cloud, dsm or cityjson");
-  o.cell_size_m = params.get_real("cell_size_m");
-  o.gsd_m = params.get_real("gsd_m");
-  o.lod = params.get_string("lod");
-  o.median_filter = params.get_bool("median_filter");
-  o.fill_holes = params.get_bool("fill_holes");
-  o.discontinuity_m = params.get_real("discontinuity_m");
-  o.simplify = params.get_bool("simplify");
-  o.remesh = params.get_bool("remesh");
-  o.ground_margin_m = params.get_real("ground_margin_m");
-  o.max_cells = params.get_int("max_cells");
-  o.crs = params.get_string("crs");
-  const std::vector<double>& offset = params.get_real_list("crs_offset");
-  if (offset.size() != 3) params.fail("crs_offset", "proxy.crs_offset needs three numbers [x, y, z] (CRS metres)");
-  o.crs_offset = Vec3d(offset[0], offset[1], offset[2]);
-  if (o.crs_offset != Vec3d::Zero() && o.source != ProxySource::Mesh && o.source != ProxySource::PointCloud)
-    params.fail("crs_offset", "proxy.crs_offset applies to mesh and point_cloud inputs only (a " + source +
-                                  " is in CRS coordinates already)");
-  const std::string& aoi = params.get_string("area_of_interest");
-  if (!aoi.empty()) {
-    o.area_of_interest = aoi;
-    if (o.area_of_interest.is_relative() && !base_dir.empty()) o.area_of_interest = base_dir / o.area_of_interest;
-  }
-  o.target_buffer_m = params.get_real("target_buffer_m");
-  if (o.target_buffer_m > 0 && o.source != ProxySource::CityJson)
-    params.fail("target_buffer_m", "target_buffer_m applies to cityjson models; for other inputs set area_of_interest");
-  if (o.target_buffer_m > 0 && !o.area_of_interest.empty())
-    params.fail("target_buffer_m", "target_buffer_m and area_of_interest are both set; choose one");
-  o.targets.clear();
-  std::stringstream list(params.get_string("targets"));
+std::vector<std::string> split_targets(const std::string& text) {
+  std::vector<std::string> targets;
+  std::stringstream list(text);
   for (std::string item; std::getline(list, item, ',');) {
     item.erase(0, item.find_first_not_of(" \t"));
     item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) o.targets.push_back(item);
+    if (!item.empty()) targets.push_back(item);
   }
-  if (o.targets.empty()) params.fail("targets", "targets must name at least one CityJSON type (e.g. Building) or all");
-  o.check();
+  return targets;
+}
+
+const OptionSchema<ProxyOptions>& proxy_option_schema() {
+  static const OptionSchema<ProxyOptions> schema = [] {
+    using O = ProxyOptions;
+    OptionSchema<O> s;
+    std::vector<std::pair<std::string, ProxySource>> sources;
+    for (const auto& n : kSources) sources.emplace_back(n.name, n.source);
+    s.field("source", &O::source, sources)
+        .describe("what the proxy is built from: nadir_capture (of the built-in scene), mesh, point_cloud, dsm, cityjson");
+    s.field("path", &O::path)
+        .describe("input file for mesh (OBJ/PLY/OFF), point_cloud (PLY or LAS), dsm (GeoTIFF, any GDAL raster), "
+                  "cityjson; relative to the config file");
+    s.field("cell_size_m", &O::cell_size_m).range(0.0, 1000.0).with_unit("m")
+        .describe("height map cell; 0 = 2 x gsd (nadir_capture, point_cloud), the pixel size (dsm), automatic (mesh, "
+                  "cityjson)");
+    s.field("gsd_m", &O::gsd_m).range(0.0, 100.0).with_unit("m")
+        .describe("median ground sampling distance of the nadir capture; 0 = 0.1 (nadir_capture) or estimated "
+                  "(point_cloud)");
+    s.field("lod", &O::lod).describe("cityjson: level of detail to use (e.g. 2 or 1.2); empty = each building's highest");
+    s.field("median_filter", &O::median_filter).describe("3x3 median filter of the height map against outliers");
+    s.field("fill_holes", &O::fill_holes)
+        .describe("fill cells without data from their neighbours (§4.1); mesh and cityjson inputs set uncovered cells "
+                  "to their lowest height instead");
+    s.field("discontinuity_m", &O::discontinuity_m).range(0.0, 1000.0).with_unit("m")
+        .describe("height step between cells meshed as a vertical wall; 0 = three cells");
+    s.field("simplify", &O::simplify).describe("merge flat regions of the height-map mesh into large polygons");
+    s.field("remesh", &O::remesh).describe("mesh, cityjson: use the height-map proxy of the input instead of the input");
+    s.field("ground_margin_m", &O::ground_margin_m).range(0.0, 10000.0).with_unit("m")
+        .describe("cityjson: the ground plane extends this far beyond the buildings");
+    s.field("max_cells", &O::max_cells).range(1, 2'000'000'000).describe("largest height map allowed (memory guard)");
+    s.field("crs", &O::crs)
+        .describe("reference system of the input (EPSG:32631, EPSG:32631+5773, a WKT): needed by mesh and "
+                  "point_cloud inputs for lat/lon missions; replaces a dsm's or cityjson's own");
+    s.converted(
+         "crs_offset", [](O& o) -> Vec3d& { return o.crs_offset; },
+         [](const Vec3d& v) { return std::vector<double>{v.x(), v.y(), v.z()}; },
+         [](const std::vector<double>& v) {
+           if (v.size() != 3) throw ConfigError("proxy.crs_offset needs three numbers [x, y, z] (CRS metres)");
+           return Vec3d(v[0], v[1], v[2]);
+         })
+        .with_unit("m")
+        .describe("mesh, point_cloud: CRS coordinates of the file's (0, 0, 0), for models exported with an offset");
+    s.field("area_of_interest", &O::area_of_interest)
+        .describe("GeoJSON polygon(s) in the input's CRS or WGS84 lon/lat: samples and initial views inside, "
+                  "obstacles from everywhere");
+    s.field("target_buffer_m", &O::target_buffer_m).range(0.0, 100000.0).with_unit("m")
+        .describe("cityjson: > 0 = the area of interest is the target objects' footprints grown by this");
+    s.converted("targets", [](O& o) -> std::vector<std::string>& { return o.targets; }, join_targets, split_targets)
+        .describe("cityjson: comma-separated object types planning samples (a name matches the types it prefixes; "
+                  "ground = the synthetic ground plane; all); every object is an obstacle whatever this says");
+    s.rule("source", [](const O& o) {
+      return o.source != ProxySource::NadirCapture && o.path.empty()
+                 ? "source '" + std::string(proxy_source_name(o.source)) + "' needs `path:` (the input file)"
+                 : std::string();
+    });
+    s.rule("path", [](const O& o) {
+      return o.source == ProxySource::NadirCapture && !o.path.empty()
+                 ? "path is given but source is nadir_capture; set source to mesh, point_cloud, dsm or cityjson"
+                 : std::string();
+    });
+    s.rule("crs_offset", [](const O& o) {
+      return o.crs_offset != Vec3d::Zero() && o.source != ProxySource::Mesh && o.source != ProxySource::PointCloud
+                 ? "proxy.crs_offset applies to mesh and point_cloud inputs only (a " +
+                       std::string(proxy_source_name(o.source)) + " is in CRS coordinates already)"
+                 : std::string();
+    });
+    s.rule("target_buffer_m", [](const O& o) {
+      if (o.target_buffer_m > 0 && o.source != ProxySource::CityJson)
+        return std::string("target_buffer_m applies to cityjson models; for other inputs set area_of_interest");
+      if (o.target_buffer_m > 0 && !o.area_of_interest.empty())
+        return std::string("target_buffer_m and area_of_interest are both set; choose one");
+      return std::string();
+    });
+    s.rule("targets", [](const O& o) {
+      return o.targets.empty() ? "targets must name at least one CityJSON type (e.g. Building) or all" : std::string();
+    });
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace
+
+void ProxyOptions::check() const { proxy_option_schema().check(*this, "proxy"); }
+
+ParameterSchema proxy_schema() { return proxy_option_schema().schema(); }
+
+ProxyOptions proxy_options(const ParameterSet& params, const std::filesystem::path& base_dir) {
+  ProxyOptions o = proxy_option_schema().read(params);
+  // Paths written in a config file are relative to that file.
+  if (o.path.is_relative() && !o.path.empty() && !base_dir.empty()) o.path = base_dir / o.path;
+  if (o.area_of_interest.is_relative() && !o.area_of_interest.empty() && !base_dir.empty())
+    o.area_of_interest = base_dir / o.area_of_interest;
   return o;
 }
 

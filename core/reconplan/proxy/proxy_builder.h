@@ -4,27 +4,7 @@
 // proxy mesh (what the planner samples and ray-casts), a conservative height field of that mesh
 // (what the height-map airspace dilates) and the georeference of the local frame.
 //
-// Config section `proxy`:
-//
-// | parameter       | type | default       | meaning                                                      |
-// |-----------------|------|---------------|--------------------------------------------------------------|
-// | source          | text | nadir_capture | nadir_capture (built-in scene), mesh, point_cloud, dsm, cityjson |
-// | path            | text | ""            | input file (all sources but nadir_capture)                   |
-// | cell_size_m     | real | 0             | height map cell; 0: 2 × gsd (nadir, cloud), pixel (dsm), auto (mesh) |
-// | gsd_m           | real | 0             | median GSD of the capture; 0: 0.1 (nadir_capture) or estimated (cloud) |
-// | lod             | text | ""            | CityJSON LoD ("2", "1.2"); empty: each building's highest    |
-// | median_filter   | bool | true          | 3×3 median filter against outliers (height-map sources)      |
-// | fill_holes      | bool | true          | fill cells without data from their neighbours (§4.1); mesh and cityjson inputs set uncovered cells to their lowest height instead |
-// | discontinuity_m | real | 0             | height step meshed as a vertical wall; 0: 3 cells            |
-// | simplify        | bool | true          | merge flat regions of the height-map mesh                    |
-// | remesh          | bool | false         | mesh / cityjson: replace the input by its height-map proxy   |
-// | ground_margin_m | real | 10            | cityjson: the ground plane extends this far beyond buildings |
-// | max_cells       | int  | 50000000      | refuse height maps larger than this (memory guard)           |
-// | crs             | text | ""            | reference system of the input (EPSG:32631, EPSG:32631+5773, WKT): needed by mesh and point_cloud inputs for lat/lon missions; overrides a dsm's or cityjson's own |
-// | crs_offset      | list | [0, 0, 0]     | mesh, point_cloud: CRS coordinates of the file's (0, 0, 0) (a model exported with an offset) |
-// | area_of_interest| text | ""            | GeoJSON polygon(s), input CRS or WGS84 lon/lat: samples and initial views inside, obstacles from everywhere |
-// | target_buffer_m | real | 0             | cityjson: > 0: the area of interest is the target objects' footprints grown by this |
-// | targets         | text | Building,Bridge,OtherConstruction | cityjson: comma-separated types planning samples (prefixes; "ground": the synthetic plane; "all"); every type is an obstacle |
+// Config section `proxy`: ProxyOptions (docs/parameters.md lists its keys).
 //
 // What the airspace keeps clear of (Proxy::obstacle_mesh()) is the unfiltered data: every CityJSON
 // object whatever `targets` says, and for height-map sources the cell maxima of the input before
@@ -55,7 +35,7 @@ const char* proxy_source_name(ProxySource source);
 struct ProxyOptions {
   ProxySource source = ProxySource::NadirCapture;
   std::filesystem::path path;     ///< input file (every source but NadirCapture)
-  double cell_size_m = 0;         ///< 0: automatic (see the table above)
+  double cell_size_m = 0;         ///< 0: automatic (2 x gsd, the DSM's pixel, or from the mesh)
   double gsd_m = 0;               ///< 0: 0.1 m for a nadir capture, estimated for a point cloud
   std::string lod;                ///< CityJSON LoD; empty: highest
   bool median_filter = true;

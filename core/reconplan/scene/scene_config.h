@@ -1,18 +1,20 @@
 #pragma once
-// The `scene:` section of a configuration (configs/default.yaml):
-//
-//   key             type    default      meaning
-//   preset          string  town-small   built-in procedural scene (reconplan scene --list)
-//   seed            int     1            seed of the procedural generator
-//   mesh            string  ""           a mesh file (OBJ, PLY, OFF) to use instead of the preset;
-//                                        relative paths are relative to the config file
-//   tessellation_m  real    0            > 0: refine the mesh until no edge is longer (dense
-//                                        benchmark meshes); 0 keeps the preset's own value
+// The `scene:` section of a configuration (configs/default.yaml; docs/parameters.md lists its keys).
+#include <cstdint>
+#include <string>
+
 #include "reconplan/config/parameters.h"
 #include "reconplan/scene/urban_scene.h"
 
 namespace reconplan {
 
+struct SceneOptions {
+  std::string preset = "town-small";  ///< built-in procedural scene
+  std::uint64_t seed = 1;             ///< seed of the procedural generator
+  std::string mesh;                   ///< a mesh file instead of the preset (relative to the config file)
+  double tessellation_m = 0.0;        ///< > 0: refine until no edge is longer; 0 keeps the preset's
+  double area_km2 = 0.0;              ///< > 0: the preset scaled to this ground area; 0: as is
+};
 ParameterSchema scene_schema();
 
 /// The scene a bound `scene:` section describes: the preset's generated scene, or the user's mesh
