@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include "reconplan/camera/camera.h"
+#include "reconplan/config/option_schema.h"
 #include "reconplan/config/parameters.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/heuristic_loops.h"
@@ -95,28 +96,39 @@ class PairHeuristic : public Heuristic {
   bool ready_ = false;
 };
 
+/// The reach every distance-weighted heuristic shares: d_max given directly, or derived from a
+/// target ground sample distance and the camera. A heuristic's options derive from it.
+struct ReachOptions {
+  double max_distance_m = 50.0;  ///< d_max of w2 (Eq. 4); 0: from target_gsd_m
+  double target_gsd_m = 0.0;     ///< used only if max_distance_m is 0
+};
+
+inline const OptionSchema<ReachOptions>& reach_option_schema() {
+  static const OptionSchema<ReachOptions> schema = [] {
+    OptionSchema<ReachOptions> s;
+    s.field("max_distance_m", &ReachOptions::max_distance_m).min(0.0).with_unit("m")
+        .describe("d_max of w2 (Eq. 4): views farther away contribute nothing; 0 derives it from target_gsd_m");
+    s.field("target_gsd_m", &ReachOptions::target_gsd_m).min(0.0).with_unit("m")
+        .describe("target ground sample distance; used only if max_distance_m is 0: d_max = distance of that GSD");
+    return s;
+  }();
+  return schema;
+}
+
 /// Declares `max_distance_m` and `target_gsd_m` in a heuristic's schema.
 inline void add_reach_parameters(ParameterSchema& schema) {
-  schema.real("max_distance_m", 50.0)
-      .min(0.0)
-      .with_unit("m")
-      .describe("d_max of w2 (Eq. 4): views farther away contribute nothing; 0 derives it from target_gsd_m");
-  schema.real("target_gsd_m", 0.0)
-      .min(0.0)
-      .with_unit("m")
-      .describe("target ground sample distance; used only if max_distance_m is 0: d_max = distance of that GSD");
+  for (const ParamSpec& spec : reach_option_schema().schema().specs()) schema.append(spec);
 }
 
 /// d_max from the bound parameters and the camera. Throws ConfigError (via params.fail) if neither
 /// is given.
 inline double resolve_max_distance(const ParameterSet& params, const Camera& camera) {
-  const double given = params.get_real("max_distance_m");
-  if (given > 0.0) return given;
-  const double gsd = params.get_real("target_gsd_m");
-  if (gsd <= 0.0) {
+  const ReachOptions reach = reach_option_schema().read(params);
+  if (reach.max_distance_m > 0.0) return reach.max_distance_m;
+  if (reach.target_gsd_m <= 0.0) {
     params.fail("max_distance_m", "max_distance_m is 0 and target_gsd_m is 0: set one of them (e.g. max_distance_m: 50)");
   }
-  return camera.distance_for_gsd(gsd);
+  return camera.distance_for_gsd(reach.target_gsd_m);
 }
 
 }  // namespace reconplan

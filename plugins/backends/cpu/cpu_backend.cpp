@@ -1,10 +1,4 @@
 // Backend plugin `cpu`: the reconstructability engine with Embree 3 and TBB.
-//
-// | parameter      | default | unit | meaning                                                        |
-// |----------------|---------|------|----------------------------------------------------------------|
-// | ray_epsilon_m  | 0.02    | m    | visibility segments stop this short of the sample (self-hits)   |
-// | cell_size_m    | 0       | m    | cell of the sample grid for range queries; 0: d_max / 10 (≥ 1)  |
-// | occlusion      | stream  |      | `stream`: coherent rtcOccluded1M per cell batch; `single`: rtcOccluded1 |
 #include "cpu_backend.h"
 
 #include <algorithm>
@@ -16,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "reconplan/config/option_schema.h"
 #include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
@@ -36,21 +31,39 @@ std::uint64_t now_ns() {
 
 }  // namespace
 
-ParameterSchema CpuBackend::schema() {
-  ParameterSchema s;
-  s.real("ray_epsilon_m", 0.02)
-      .range(0.0, 1.0)
-      .with_unit("m")
-      .describe("visibility segments stop this short of the sample so its own surface does not occlude it");
-  s.real("cell_size_m", 0.0).range(0.0, 1000.0).with_unit("m").describe("sample grid cell size; 0: d_max / 10");
-  s.text("occlusion", "stream").one_of({"stream", "single"}).describe("Embree occlusion queries: coherent streams or single rays");
-  return s;
+namespace {
+
+struct CpuBackendOptions {
+  double ray_epsilon_m = 0.02;
+  double cell_size_m = 0.0;
+  bool single_rays = false;
+};
+
+const OptionSchema<CpuBackendOptions>& cpu_option_schema() {
+  static const OptionSchema<CpuBackendOptions> schema = [] {
+    using O = CpuBackendOptions;
+    OptionSchema<O> s;
+    s.field("ray_epsilon_m", &O::ray_epsilon_m).range(0.0, 1.0).with_unit("m")
+        .describe("visibility segments stop this short of the sample so its own surface does not occlude it");
+    s.field("cell_size_m", &O::cell_size_m).range(0.0, 1000.0).with_unit("m")
+        .describe("sample grid cell size for range queries; 0: d_max / 10 (at least 1 m)");
+    s.field("occlusion", &O::single_rays, std::vector<std::pair<std::string, bool>>{{"stream", false}, {"single", true}})
+        .describe("Embree occlusion queries: coherent streams (rtcOccluded1M per cell batch) or single rays (rtcOccluded1)");
+    return s;
+  }();
+  return schema;
 }
 
-CpuBackend::CpuBackend(const ParameterSet& params)
-    : ray_epsilon_m_(params.get_real("ray_epsilon_m")),
-      cell_size_m_(params.get_real("cell_size_m")),
-      single_rays_(params.get_string("occlusion") == "single") {}
+}  // namespace
+
+ParameterSchema CpuBackend::schema() { return cpu_option_schema().schema(); }
+
+CpuBackend::CpuBackend(const ParameterSet& params) {
+  const CpuBackendOptions o = cpu_option_schema().read(params);
+  ray_epsilon_m_ = o.ray_epsilon_m;
+  cell_size_m_ = o.cell_size_m;
+  single_rays_ = o.single_rays;
+}
 
 CpuBackend::~CpuBackend() = default;
 

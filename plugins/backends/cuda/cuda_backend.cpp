@@ -1,12 +1,5 @@
 // Backend plugin `cuda`: the reconstructability engine on an NVIDIA GPU (see cuda_backend.h).
 //
-// | parameter              | default  | unit | meaning                                                         |
-// |------------------------|----------|------|-----------------------------------------------------------------|
-// | device                 | 0        |      | CUDA device index                                               |
-// | ray_epsilon_m          | 0.02     | m    | visibility segments stop this short of the sample (as `cpu`)     |
-// | max_queries_per_launch | 67108864 |      | visible (candidate, sample) pairs per launch group (~60 B each)  |
-// | time_kernels           | false    |      | GPU time per phase in the statistics (CUDA events; docs/gpu.md)  |
-//
 // Without nvcc at build time the plugin still loads; setup() then throws a DeviceError that says
 // how to get a CUDA build.
 #include "cuda_backend.h"
@@ -21,6 +14,7 @@
 #include <boost/config.hpp>
 #include <spdlog/spdlog.h>
 
+#include "reconplan/config/option_schema.h"
 #include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/plugin/plugin.h"
@@ -46,28 +40,47 @@ constexpr double kDeg = std::numbers::pi / 180.0;
     "CUDA toolkit (nvcc) and rebuild, or set `backend: cpu` (or `backend: auto`)";
 }  // namespace
 
-ParameterSchema CudaBackend::schema() {
-  ParameterSchema s;
-  s.integer("device", 0).range(0, 64).describe("CUDA device index");
-  s.real("ray_epsilon_m", 0.02)
-      .range(0.0, 1.0)
-      .with_unit("m")
-      .describe("visibility segments stop this short of the sample so its own surface does not occlude it");
-  s.integer("max_queries_per_launch", 1 << 26)
-      .range(1 << 16, std::int64_t(1) << 30)
-      .describe("visible (candidate, sample) pairs per launch group; bounds device memory (24 bytes each)");
-  s.boolean("time_kernels", false)
-      .describe("measure the GPU time of every phase with CUDA events (statistics: kernel_times); costs a few us per phase");
-  return s;
+namespace {
+
+struct CudaBackendOptions {
+  int device = 0;
+  double ray_epsilon_m = 0.02;
+  std::int64_t max_queries_per_launch = std::int64_t(1) << 26;
+  bool time_kernels = false;
+};
+
+const OptionSchema<CudaBackendOptions>& cuda_option_schema() {
+  static const OptionSchema<CudaBackendOptions> schema = [] {
+    using O = CudaBackendOptions;
+    OptionSchema<O> s;
+    s.field("device", &O::device).range(0, 64).describe("CUDA device index");
+    s.field("ray_epsilon_m", &O::ray_epsilon_m).range(0.0, 1.0).with_unit("m")
+        .describe("visibility segments stop this short of the sample so its own surface does not occlude it");
+    // Per pair: a RayGainQuery (16 B) and its candidate id (4 B) in VisibilityPass, a gain and a
+    // list slot (4 B each) per group; a group with moving views adds their removal rays (20 B).
+    s.field("max_queries_per_launch", &O::max_queries_per_launch).range(1 << 16, std::int64_t(1) << 30)
+        .describe("visible (candidate, sample) pairs per launch group; bounds device memory (28 bytes a pair, 48 "
+                  "with moving views)");
+    s.field("time_kernels", &O::time_kernels)
+        .describe("measure the GPU time of every phase with CUDA events (statistics: kernel_times); costs a few us "
+                  "per phase");
+    return s;
+  }();
+  return schema;
 }
+
+}  // namespace
+
+ParameterSchema CudaBackend::schema() { return cuda_option_schema().schema(); }
 
 // The device is checked at construction, so that `backend: auto` (pipeline/backend_selection.cpp)
 // can fall back to cpu on the DeviceError before any work is done.
-CudaBackend::CudaBackend(const ParameterSet& params)
-    : device_index_(static_cast<int>(params.get_int("device"))),
-      ray_epsilon_m_(params.get_real("ray_epsilon_m")),
-      max_queries_(params.get_int("max_queries_per_launch")),
-      time_kernels_(params.get_bool("time_kernels")) {
+CudaBackend::CudaBackend(const ParameterSet& params) {
+  const CudaBackendOptions o = cuda_option_schema().read(params);
+  device_index_ = o.device;
+  ray_epsilon_m_ = o.ray_epsilon_m;
+  max_queries_ = o.max_queries_per_launch;
+  time_kernels_ = o.time_kernels;
 #if defined(RECONPLAN_WITH_CUDA)
   open_device(device_index_);
 #else

@@ -9,15 +9,6 @@
 // remembered gain are re-evaluated (a pick only changes the gains of candidates that see what it
 // sees), and every `refresh_interval` picks all of them are. With the pair-based heuristic a gain
 // can also grow when a partner view arrives; the periodic full refresh catches those.
-//
-// | parameter                | type | default | meaning                                                     |
-// |--------------------------|------|---------|-------------------------------------------------------------|
-// | count                    | int  | 0       | views to place; 0 = as many as the initial network has     |
-// | max_candidates           | int  | 1500    | about this many candidate positions (grid spacing follows)  |
-// | max_height_above_scene_m | real | 30      | top of the candidate grid above the scene's highest point   |
-// | lazy_batch               | int  | 48      | candidates re-evaluated after each pick; 0 = all            |
-// | refresh_interval         | int  | 10      | picks between full re-evaluations; 0 = never after the first |
-// | max_time_s               | real | 0       | wall time limit; 0 = none                                   |
 #include <algorithm>
 #include <chrono>
 #include <numeric>
@@ -26,6 +17,7 @@
 
 #include "candidate_grid.h"
 #include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/config/option_schema.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
 #include "reconplan/util/progress.h"
@@ -35,27 +27,39 @@ namespace {
 
 class GreedyNbvOptimizer final : public Optimizer {
  public:
-  static ParameterSchema schema() {
-    ParameterSchema s;
-    s.integer("count", 0).range(0, 1000000).describe("views to place; 0 = the initial network's count");
-    s.integer("max_candidates", 1500).range(1, 10000000).describe("about this many candidate positions");
-    s.real("max_height_above_scene_m", 30.0).min(0.1).with_unit("m")
-        .describe("top of the candidate grid above the scene's highest point");
-    s.integer("lazy_batch", 48).range(0, 10000000).describe("candidates re-evaluated after each pick; 0 = all");
-    s.integer("refresh_interval", 10).range(0, 10000000)
-        .describe("picks between full re-evaluations of all candidates; 0 = only the first");
-    s.real("max_time_s", 0.0).min(0.0).with_unit("s").describe("wall time limit; 0 = none");
-    return s;
+  struct Options {
+    std::size_t count = 0;
+    CandidateGridOptions grid;
+    std::size_t lazy_batch = 48;
+    std::size_t refresh_interval = 10;
+    double max_time_s = 0.0;
+  };
+  static const OptionSchema<Options>& options_schema() {
+    static const OptionSchema<Options> schema = [] {
+      using O = Options;
+      OptionSchema<O> s;
+      s.field("count", &O::count).range(0, 1000000).describe("views to place; 0 = the initial network's count");
+      s.field("max_candidates", [](O& o) -> std::size_t& { return o.grid.max_candidates; }).range(1, 10000000)
+          .describe("about this many candidate positions");
+      s.field("max_height_above_scene_m", [](O& o) -> double& { return o.grid.max_height_above_scene_m; }).min(0.1)
+          .with_unit("m").describe("top of the candidate grid above the scene's highest point");
+      s.field("lazy_batch", &O::lazy_batch).range(0, 10000000).describe("candidates re-evaluated after each pick; 0 = all");
+      s.field("refresh_interval", &O::refresh_interval).range(0, 10000000)
+          .describe("picks between full re-evaluations of all candidates; 0 = only the first");
+      s.field("max_time_s", &O::max_time_s).min(0.0).with_unit("s").describe("wall time limit; 0 = none");
+      return s;
+    }();
+    return schema;
   }
+  static ParameterSchema schema() { return options_schema().schema(); }
 
-  explicit GreedyNbvOptimizer(const ParameterSet& params)
-      : count_(static_cast<std::size_t>(params.get_int("count"))),
-        lazy_batch_(static_cast<std::size_t>(params.get_int("lazy_batch"))),
-        refresh_interval_(static_cast<std::size_t>(params.get_int("refresh_interval"))),
-        max_time_s_(params.get_real("max_time_s")) {
-    grid_.max_candidates = static_cast<std::size_t>(params.get_int("max_candidates"));
-    grid_.max_height_above_scene_m = params.get_real("max_height_above_scene_m");
-  }
+  explicit GreedyNbvOptimizer(const ParameterSet& params) : GreedyNbvOptimizer(options_schema().read(params)) {}
+  explicit GreedyNbvOptimizer(const Options& o)
+      : count_(o.count),
+        lazy_batch_(o.lazy_batch),
+        refresh_interval_(o.refresh_interval),
+        max_time_s_(o.max_time_s),
+        grid_(o.grid) {}
 
   void setup(const OptimizationProblem& problem) override {
     check_placement_problem(problem, "greedy_nbv");

@@ -2,16 +2,11 @@
 // common flight-planning apps over the proxy's footprint — flight lines along north at a fixed
 // altitude above the ground, spaced by the image footprint and the overlaps — and optimizes
 // nothing. Views that the airspace forbids are moved into it (or dropped, with a warning).
-//
-// | parameter       | type | default | meaning                                                    |
-// |-----------------|------|---------|------------------------------------------------------------|
-// | altitude_m      | real | 25      | above the proxy's ground; ignored if target_gsd_m > 0      |
-// | target_gsd_m    | real | 0       | > 0: the altitude whose nadir GSD this is                  |
-// | forward_overlap | real | 0.8     | overlap along the flight lines (image height)              |
-// | side_overlap    | real | 0.8     | overlap between flight lines (image width)                 |
 #include <chrono>
 
 #include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/planning/initial_views_config.h"
+#include "reconplan/config/option_schema.h"
 #include "reconplan/plugin/plugin.h"
 
 namespace reconplan {
@@ -19,22 +14,10 @@ namespace {
 
 class NadirGridOptimizer final : public Optimizer {
  public:
-  static ParameterSchema schema() {
-    ParameterSchema s;
-    s.real("altitude_m", 25.0).min(0.1).with_unit("m").describe("altitude above the proxy's ground");
-    s.real("target_gsd_m", 0.0).min(0.0).with_unit("m")
-        .describe("> 0: fly at the altitude with this nadir ground sample distance (overrides altitude_m)");
-    s.real("forward_overlap", 0.8).range(0.0, 0.99).describe("image overlap along the flight lines");
-    s.real("side_overlap", 0.8).range(0.0, 0.99).describe("image overlap between flight lines");
-    return s;
-  }
+  // The keys of the initial_views section's nadir grid, declared once in planning.
+  static ParameterSchema schema() { return nadir_grid_option_schema().schema(); }
 
-  explicit NadirGridOptimizer(const ParameterSet& params) {
-    options_.altitude_m = params.get_real("altitude_m");
-    options_.target_gsd_m = params.get_real("target_gsd_m");
-    options_.forward_overlap = params.get_real("forward_overlap");
-    options_.side_overlap = params.get_real("side_overlap");
-  }
+  explicit NadirGridOptimizer(const ParameterSet& params) : options_(nadir_grid_option_schema().read(params)) {}
 
   void setup(const OptimizationProblem& problem) override {
     check_placement_problem(problem, "nadir_grid");

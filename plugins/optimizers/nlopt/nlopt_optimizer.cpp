@@ -5,26 +5,11 @@
 // every view's round runs on a worker thread whose objective callback hands its point to the
 // scheduler, so one backend call evaluates one point of every view in the set (see
 // core/reconplan/optimize/callback_search.h).
-//
-// | parameter              | type | default  | meaning                                                |
-// |------------------------|------|----------|--------------------------------------------------------|
-// | algorithm              | text | LN_SBPLX | LN_SBPLX, LN_NELDERMEAD, LN_BOBYQA, LN_COBYLA,         |
-// |                        |      |          | LN_NEWUOA_BOUND                                        |
-// | evaluations_per_round  | int  | 6        | NLopt evaluation budget of one round of a view         |
-// | step_fraction          | real | 0.1      | initial step, as a fraction of d_max                   |
-// | trust_factor           | real | 2        | half-width of a round's box, in steps                  |
-// | (scheduler parameters) |      |          | as for `simplex`: max_iterations, max_time_s,          |
-// |                        |      |          | convergence_window, convergence_threshold,             |
-// |                        |      |          | boundary_margin_m, boundary_penalty, max_views_per_set,|
-// |                        |      |          | independence, relaxed_spacing_m,                       |
-// |                        |      |          | reevaluated_orientation,                               |
-// |                        |      |          | adapt_view_count, target_fraction, max_views,          |
-// |                        |      |          | removal_threshold, adapt_interval, add_candidates,     |
-// |                        |      |          | add_standoff_fraction                                  |
 #include <memory>
 
 #include "nlopt_search.h"
 #include "reconplan/optimize/scheduled_optimizer.h"
+#include "reconplan/config/option_schema.h"
 #include "reconplan/plugin/plugin.h"
 
 namespace reconplan {
@@ -32,23 +17,39 @@ namespace {
 
 class NloptOptimizer final : public ScheduledOptimizer {
  public:
+  struct Options {
+    std::string algorithm = "LN_SBPLX";
+    int evaluations_per_round = 6;
+    double step_fraction = 0.1;
+    double trust_factor = 2.0;
+  };
+  static const OptionSchema<Options>& options_schema() {
+    static const OptionSchema<Options> schema = [] {
+      using O = Options;
+      OptionSchema<O> s;
+      s.field("algorithm", &O::algorithm).one_of(nlopt_algorithm_names()).describe("NLopt local derivative-free algorithm");
+      s.field("evaluations_per_round", &O::evaluations_per_round).range(1, 10000)
+          .describe("NLopt evaluation budget of one round of a view");
+      s.field("step_fraction", &O::step_fraction).range(1e-4, 1.0)
+          .describe("initial step of a view's search, as a fraction of d_max");
+      s.field("trust_factor", &O::trust_factor).range(0.5, 10.0).describe("half-width of a round's search box, in steps");
+      return s;
+    }();
+    return schema;
+  }
   static ParameterSchema schema() {
-    ParameterSchema s;
-    s.text("algorithm", "LN_SBPLX").one_of(nlopt_algorithm_names())
-        .describe("NLopt local derivative-free algorithm");
-    s.integer("evaluations_per_round", 6).range(1, 10000).describe("NLopt evaluation budget of one round of a view");
-    s.real("step_fraction", 0.1).range(1e-4, 1.0).describe("initial step of a view's search, as a fraction of d_max");
-    s.real("trust_factor", 2.0).range(0.5, 10.0).describe("half-width of a round's search box, in steps");
+    ParameterSchema s = options_schema().schema();
     add_view_scheduler_parameters(s);
     return s;
   }
 
   explicit NloptOptimizer(const ParameterSet& params)
-      : ScheduledOptimizer(view_scheduler_options(params),
-                           std::make_shared<NloptStrategy>(params.get_string("algorithm"),
-                                                           static_cast<int>(params.get_int("evaluations_per_round")),
-                                                           params.get_real("step_fraction"),
-                                                           params.get_real("trust_factor"))) {}
+      : ScheduledOptimizer(view_scheduler_options(params), make_strategy(options_schema().read(params))) {}
+
+ private:
+  static std::shared_ptr<const LocalSearchStrategy> make_strategy(const Options& o) {
+    return std::make_shared<NloptStrategy>(o.algorithm, o.evaluations_per_round, o.step_fraction, o.trust_factor);
+  }
 };
 
 }  // namespace

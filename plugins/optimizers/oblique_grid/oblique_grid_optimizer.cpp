@@ -2,14 +2,10 @@
 // 45° towards each of north, east, south and west, each group a regular grid over the proxy's
 // footprint at a fixed altitude; nothing is optimized. N defaults to the initial network's count so
 // that methods are compared at equal view count.
-//
-// | parameter  | type | default | meaning                                                   |
-// |------------|------|---------|-----------------------------------------------------------|
-// | count      | int  | 0       | views to place; 0 = as many as the initial network has   |
-// | altitude_m | real | 25      | above the proxy's ground                                  |
 #include <chrono>
 
 #include "reconplan/benchmark/baseline_placement.h"
+#include "reconplan/config/option_schema.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
 
@@ -18,15 +14,23 @@ namespace {
 
 class ObliqueGridOptimizer final : public Optimizer {
  public:
-  static ParameterSchema schema() {
-    ParameterSchema s;
-    s.integer("count", 0).range(0, 1000000).describe("views to place; 0 = the initial network's count");
-    s.real("altitude_m", 25.0).min(0.1).with_unit("m").describe("altitude above the proxy's ground");
-    return s;
+  struct Options {
+    std::size_t count = 0;
+    double altitude_m = 25.0;
+  };
+  static const OptionSchema<Options>& options_schema() {
+    static const OptionSchema<Options> schema = [] {
+      OptionSchema<Options> s;
+      s.field("count", &Options::count).range(0, 1000000).describe("views to place; 0 = the initial network's count");
+      s.field("altitude_m", &Options::altitude_m).min(0.1).with_unit("m").describe("altitude above the proxy's ground");
+      return s;
+    }();
+    return schema;
   }
+  static ParameterSchema schema() { return options_schema().schema(); }
 
-  explicit ObliqueGridOptimizer(const ParameterSet& params)
-      : count_(static_cast<std::size_t>(params.get_int("count"))), altitude_m_(params.get_real("altitude_m")) {}
+  explicit ObliqueGridOptimizer(const ParameterSet& params) : ObliqueGridOptimizer(options_schema().read(params)) {}
+  explicit ObliqueGridOptimizer(const Options& o) : count_(o.count), altitude_m_(o.altitude_m) {}
 
   void setup(const OptimizationProblem& problem) override {
     check_placement_problem(problem, "oblique_grid");

@@ -4,18 +4,6 @@
 // lazily and cached, only for the pairs the local search (the shared 2-opt + Or-opt of
 // core/reconplan/tour/two_opt.h, started from straight-line nearest-neighbour tours) looks at.
 // The legs of the final tour, planned paths included, are returned in TourResult::legs.
-//
-// | parameter          | type   | default           | meaning                                               |
-// |--------------------|--------|-------------------|-------------------------------------------------------|
-// | planner            | string | LazyPRMstar       | OMPL planner: PRM, PRMstar, LazyPRM, LazyPRMstar      |
-// |                    |        |                   | (one roadmap for all legs), RRT, RRTConnect, RRTstar, |
-// |                    |        |                   | InformedRRTstar, BITstar (one run per blocked leg)    |
-// | query_time_s       | real   | 2                 | time limit of one blocked-leg query                   |
-// | restarts           | int    | 4                 | independent starts of the local search                |
-// | seed               | int    | 0                 | seed of restarts and OMPL sampling; 0 = problem seed  |
-// | neighbours         | int    | 10                | neighbour list size                                   |
-// | or_opt             | bool   | true              | Or-opt moves after 2-opt                              |
-// | max_segment_length | int    | 3                 | longest segment moved by Or-opt                       |
 #include <chrono>
 #include <unordered_map>
 
@@ -24,6 +12,7 @@
 
 #include "leg_planner.h"
 #include "reconplan/plugin/plugin.h"
+#include "reconplan/tour/local_search_options.h"
 #include "reconplan/tour/tour_legs.h"
 #include "reconplan/tour/tour_solver.h"
 #include "reconplan/tour/two_opt.h"
@@ -38,27 +27,29 @@ constexpr double kUnreachableCost = 1e7;
 
 class OmplTour final : public TourSolver {
  public:
-  static ParameterSchema schema() {
-    ParameterSchema s;
-    s.text("planner", "LazyPRMstar").one_of(LegPlanner::planner_names()).describe("OMPL planner for blocked legs");
-    s.real("query_time_s", 2.0).range(0.001, 600).with_unit("s").describe("time limit of one blocked-leg query");
-    s.integer("restarts", 4).range(1, 100000).describe("independent starts of the local search");
-    s.integer("seed", 0).min(0).describe("seed of restarts and OMPL sampling; 0 = the problem's seed");
-    s.integer("neighbours", 10).range(1, 1000).describe("neighbour list size (k nearest views)");
-    s.boolean("or_opt", true).describe("Or-opt moves after 2-opt");
-    s.integer("max_segment_length", 3).range(1, 10).describe("longest segment moved by Or-opt");
-    return s;
+  struct Options : TourSearchOptions {
+    std::string planner = "LazyPRMstar";
+    double query_time_s = 2.0;
+    Options() { search.restarts = 4; }  // each restart plans legs: fewer than two_opt's 8
+  };
+  static const OptionSchema<Options>& options_schema() {
+    static const OptionSchema<Options> schema = [] {
+      OptionSchema<Options> s;
+      // PRM, PRMstar, LazyPRM, LazyPRMstar share one roadmap for all legs; RRT, RRTConnect,
+      // RRTstar, InformedRRTstar, BITstar run once per blocked leg.
+      s.field("planner", &Options::planner).one_of(LegPlanner::planner_names()).describe("OMPL planner for blocked legs");
+      s.field("query_time_s", &Options::query_time_s).range(0.001, 600).with_unit("s")
+          .describe("time limit of one blocked-leg query");
+      add_local_search_fields(s, "seed of restarts and OMPL sampling; 0 = the problem's seed");
+      return s;
+    }();
+    return schema;
   }
+  static ParameterSchema schema() { return options_schema().schema(); }
 
-  explicit OmplTour(const ParameterSet& params)
-      : planner_name_(params.get_string("planner")),
-        query_time_s_(params.get_real("query_time_s")),
-        seed_(static_cast<std::uint64_t>(params.get_int("seed"))) {
-    options_.restarts = static_cast<int>(params.get_int("restarts"));
-    options_.neighbours = static_cast<int>(params.get_int("neighbours"));
-    options_.or_opt = params.get_bool("or_opt");
-    options_.max_segment_length = static_cast<int>(params.get_int("max_segment_length"));
-  }
+  explicit OmplTour(const ParameterSet& params) : OmplTour(options_schema().read(params)) {}
+  explicit OmplTour(const Options& o)
+      : planner_name_(o.planner), query_time_s_(o.query_time_s), seed_(o.seed), options_(o.search) {}
 
   void setup(const TourProblem& problem) override {
     validate_tour_problem(problem);

@@ -2,21 +2,12 @@
 // costs, starting and ending at home. With an airspace every straight leg is checked with
 // Airspace::is_segment_safe; unsafe legs are reported in TourResult::details ("unsafe_legs") and
 // left to the trajectory stage, which reroutes them.
-//
-// | parameter          | type   | default           | meaning                                              |
-// |--------------------|--------|-------------------|------------------------------------------------------|
-// | restarts           | int    | 8                 | independent starts of the local search (best kept)   |
-// | seed               | int    | 0                 | seed of the restarts; 0 = the problem's seed         |
-// | neighbours         | int    | 10                | neighbour list size (k nearest views)                |
-// | or_opt             | bool   | true              | Or-opt moves after 2-opt                             |
-// | max_segment_length | int    | 3                 | longest segment moved by Or-opt                      |
-// | start              | string | nearest_neighbour | start tours of restarts ≥ 1: nearest_neighbour (from |
-// |                    |        |                   | a random view) or random (random permutation)        |
 #include <chrono>
 
 #include <spdlog/spdlog.h>
 
 #include "reconplan/plugin/plugin.h"
+#include "reconplan/tour/local_search_options.h"
 #include "reconplan/tour/tour_legs.h"
 #include "reconplan/tour/tour_solver.h"
 #include "reconplan/tour/two_opt.h"
@@ -26,26 +17,25 @@ namespace {
 
 class TwoOptTour final : public TourSolver {
  public:
-  static ParameterSchema schema() {
-    ParameterSchema s;
-    s.integer("restarts", 8).range(1, 100000).describe("independent starts of the local search (best kept)");
-    s.integer("seed", 0).min(0).describe("seed of the restarts; 0 = the problem's seed");
-    s.integer("neighbours", 10).range(1, 1000).describe("neighbour list size (k nearest views)");
-    s.boolean("or_opt", true).describe("Or-opt moves after 2-opt");
-    s.integer("max_segment_length", 3).range(1, 10).describe("longest segment moved by Or-opt");
-    s.text("start", "nearest_neighbour")
-        .one_of({"nearest_neighbour", "random"})
-        .describe("start tours of restarts >= 1");
-    return s;
+  using Options = TourSearchOptions;
+  static const OptionSchema<Options>& options_schema() {
+    static const OptionSchema<Options> schema = [] {
+      OptionSchema<Options> s;
+      add_local_search_fields(s, "seed of the restarts; 0 = the problem's seed");
+      s.field("start", [](Options& o) -> tsp::StartTour& { return o.search.start; },
+              std::vector<std::pair<std::string, tsp::StartTour>>{{"nearest_neighbour", tsp::StartTour::NearestNeighbour},
+                                                                  {"random", tsp::StartTour::Random}})
+          .describe("start tours of restarts >= 1: nearest_neighbour (from a random view) or random (a permutation)");
+      return s;
+    }();
+    return schema;
   }
+  static ParameterSchema schema() { return options_schema().schema(); }
 
   explicit TwoOptTour(const ParameterSet& params) {
-    options_.restarts = static_cast<int>(params.get_int("restarts"));
-    seed_ = static_cast<std::uint64_t>(params.get_int("seed"));
-    options_.neighbours = static_cast<int>(params.get_int("neighbours"));
-    options_.or_opt = params.get_bool("or_opt");
-    options_.max_segment_length = static_cast<int>(params.get_int("max_segment_length"));
-    options_.start = params.get_string("start") == "random" ? tsp::StartTour::Random : tsp::StartTour::NearestNeighbour;
+    const Options o = options_schema().read(params);
+    options_ = o.search;
+    seed_ = o.seed;
   }
 
   void setup(const TourProblem& problem) override {
