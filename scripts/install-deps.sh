@@ -27,6 +27,7 @@ packages=(
   libgtest-dev libgmock-dev        # GoogleTest: the test suite
   libjs-three                      # three.js, compiled into report.html (the plan report's 3D view)
   chromium python3                 # the bad-input catalogue (tests/catalogue); the report's browser test (tests/report)
+  clang-format                     # scripts/check-format.sh (clang-format 14)
 )
 # Only for scripts/fuzz.sh (libFuzzer targets, not part of the build or CI): `--fuzz` adds them.
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
