@@ -1,52 +1,77 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of the readers (tests/fuzz/fuzz_*.cpp) with Debian's clang and
 # ASan+UBSan, and runs each for a bounded time from a seed corpus of the repository's test data.
-# Not part of the default build or CI (see docs/reliability.md); needs clang and libclang-rt-14-dev.
+# Needs clang and libclang-rt-14-dev (bash scripts/install-deps.sh --fuzz); see docs/reliability.md.
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]     e.g. scripts/fuzz.sh 3600 fuzz_mesh
+#   scripts/fuzz.sh --build-only [TARGET...]                 (scripts/make-fuzz-bundle.sh uses it)
 #
-# Work files go to build-fuzz/ (corpus/<target> grows over runs; crash-* files are findings: turn
-# each into a regression test, see tests/fuzz/README.md). Prints each target's executions.
+# The readers are compiled from whole core modules (FUZZ_MODULES below, the same folders CMake
+# globs) into a static archive; each target links only the objects it needs from it, so a reader
+# that gains a helper file needs no edit here. Work files go to build-fuzz/ (corpus/<target> grows
+# over runs; crash-* files are findings: turn each into a regression test, see tests/fuzz/README.md).
+# Prints each target's executions.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-60}"; shift || true
+build_only=0
+if [ "${1:-}" = "--build-only" ]; then build_only=1; shift; seconds=0; else seconds="${1:-60}"; shift || true; fi
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(fuzz_mesh fuzz_point_cloud fuzz_views fuzz_config fuzz_cityjson)
 CXX="${CXX_FUZZ:-clang++}"
 out=build-fuzz
-mkdir -p "$out/obj" "$out/corpus"
-python3 tests/fuzz/make_seeds.py . "$out/corpus"
+jobs="${FUZZ_BUILD_JOBS:-$(nproc)}"
+launcher=()
+command -v ccache >/dev/null && launcher=(ccache)
 
-flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-       -Icore -I"$out/generated" -I/usr/include/eigen3 -DBOOST_DLL_USE_STD_FS)
-# The embedded default config (core/CMakeLists.txt generates the same at build time).
-mkdir -p "$out/generated/reconplan"
+# The core modules that hold the readers and what they call (geometry/mesh_io, io/las_io and
+# view_io, config, proxy/cityjson_reader, scene/polygon_triangulation, ...).
+FUZZ_MODULES=(util config geometry camera scene io proxy)
+flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+       -Icore -I"$out/generated" -isystem /usr/include/eigen3 -isystem /usr/include/gdal
+       -DBOOST_DLL_USE_STD_FS -DSPDLOG_COMPILED_LIB -DSPDLOG_FMT_EXTERNAL -DSPDLOG_SHARED_LIB -DFMT_SHARED)
+# --as-needed: a target records only the libraries its objects use (the bundle stays small).
+libs=(-Wl,--as-needed -lyaml-cpp -lspdlog -lfmt -lproj -lgdal -ltbb)
+
+# The embedded default config and version.h (core/CMakeLists.txt generates the same at build time).
+mkdir -p "$out/generated/reconplan" "$out/obj"
 python3 - "$out/generated/default_config_data.cpp" <<'PY'
 import sys
 data = open("configs/default.yaml", "rb").read() + b"\0"
-open(sys.argv[1], "w").write("namespace reconplan::detail {\nextern const unsigned char kEmbeddedDefaultConfig[];\n"
-    "const unsigned char kEmbeddedDefaultConfig[] = {" + ",".join(str(b) for b in data) + "};\n}\n")
+text = ("namespace reconplan::detail {\nextern const unsigned char kEmbeddedDefaultConfig[];\n"
+        "const unsigned char kEmbeddedDefaultConfig[] = {" + ",".join(str(b) for b in data) + "};\n}\n")
+try:
+    if open(sys.argv[1]).read() == text:
+        sys.exit(0)  # unchanged: keeps its object up to date
+except OSError:
+    pass
+open(sys.argv[1], "w").write(text)
 PY
-sed "s/@PROJECT_VERSION@/fuzz/g; s/@[A-Za-z_]*@//g" core/reconplan/version.h.in > "$out/generated/reconplan/version.h"
+sed "s/@PROJECT_VERSION@/fuzz/g; s/@[A-Za-z_]*@//g" core/reconplan/version.h.in > "$out/generated/reconplan/version.h.new"
+cmp -s "$out/generated/reconplan/version.h.new" "$out/generated/reconplan/version.h" ||
+  mv "$out/generated/reconplan/version.h.new" "$out/generated/reconplan/version.h"
 
-common=(core/reconplan/util/error.cpp core/reconplan/geometry/mesh.cpp)
-declare -A sources=(
-  [fuzz_mesh]="core/reconplan/geometry/mesh_io.cpp"
-  [fuzz_point_cloud]="core/reconplan/geometry/mesh_io.cpp"
-  [fuzz_views]="core/reconplan/io/view_io.cpp core/reconplan/camera/view_pose.cpp"
-  [fuzz_config]="core/reconplan/config/config_node.cpp core/reconplan/config/scalar_parse.cpp
-                 core/reconplan/config/source_location.cpp core/reconplan/config/parameters.cpp
-                 $out/generated/default_config_data.cpp"
-  [fuzz_cityjson]="core/reconplan/proxy/cityjson_reader.cpp core/reconplan/scene/polygon_triangulation.cpp
-                   core/reconplan/proxy/georeference.cpp"
-)
-declare -A libs=([fuzz_config]="-lyaml-cpp" [fuzz_cityjson]="-lspdlog -lfmt -lproj")
+sources=("$out/generated/default_config_data.cpp")
+for m in "${FUZZ_MODULES[@]}"; do
+  for f in core/reconplan/"$m"/*.cpp; do [[ "$f" == *_test.cpp ]] || sources+=("$f"); done
+done
+echo "== compiling ${#sources[@]} reader sources ($jobs jobs)"
+objects=()
+for f in "${sources[@]}"; do objects+=("$out/obj/$(echo "${f%.cpp}" | tr / _).o"); done
+# Objects get the sanitizer and coverage instrumentation but no libFuzzer main (fuzzer-no-link).
+printf '%s\n' "${sources[@]}" | xargs -P "$jobs" -I{} bash -c '
+  obj="$0/obj/$(echo "${1%.cpp}" | tr / _).o"; shift 2
+  "$@" -fsanitize=fuzzer-no-link -c "{}" -o "$obj" || { echo "failed: {}" >&2; exit 255; }' \
+  "$out" "{}" "${launcher[@]}" "$CXX" "${flags[@]}"
+rm -f "$out/libreconplan_fuzz.a"
+ar rcs "$out/libreconplan_fuzz.a" "${objects[@]}"
 
 for t in "${targets[@]}"; do
-  echo "== $t: building"
-  # shellcheck disable=SC2086
-  "$CXX" "${flags[@]}" "tests/fuzz/$t.cpp" "${common[@]}" ${sources[$t]} ${libs[$t]:-} -o "$out/$t"
+  echo "== $t: linking"
+  "$CXX" "${flags[@]}" -fsanitize=fuzzer "tests/fuzz/$t.cpp" "$out/libreconplan_fuzz.a" "${libs[@]}" -o "$out/$t"
 done
+[ "$build_only" = 1 ] && exit 0
+
+python3 tests/fuzz/make_seeds.py . "$out/corpus"
 for t in "${targets[@]}"; do
   echo "== $t: fuzzing for $seconds s"
   mkdir -p "$out/corpus/$t" "$out/findings/$t"

@@ -45,9 +45,44 @@ put("fuzz_mesh", "cube_be.ply", b"\x02" + ply_be)
 cloud_head = ("ply\nformat {}\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
               "property float nx\nproperty float ny\nproperty float nz\nproperty float quality\nend_header\n")
 pts = [(0, 0, 0), (1, 0, 0.5), (0, 1, 1), (1, 1, 2)]
-put("fuzz_point_cloud", "ascii.ply", cloud_head.format("ascii 1.0") + "".join(f"{x} {y} {z} 0 0 1 0.5\n" for x, y, z in pts))
-put("fuzz_point_cloud", "le.ply", cloud_head.format("binary_little_endian 1.0").encode() +
+# fuzz_point_cloud: the first byte picks the extension (0 .ply, 1 .las)
+put("fuzz_point_cloud", "ascii.ply", b"\x00" + (cloud_head.format("ascii 1.0") +
+    "".join(f"{x} {y} {z} 0 0 1 0.5\n" for x, y, z in pts)).encode())
+put("fuzz_point_cloud", "le.ply", b"\x00" + cloud_head.format("binary_little_endian 1.0").encode() +
     b"".join(struct.pack("<7f", x, y, z, 0, 0, 1, 0.5) for x, y, z in pts))
+put("fuzz_point_cloud", "be_double.ply", b"\x00" + cloud_head.format("binary_big_endian 1.0").replace(
+    "float x\nproperty float y\nproperty float z", "double x\nproperty double y\nproperty double z").encode() +
+    b"".join(struct.pack(">3d4f", x, y, z, 0, 0, 1, 0.5) for x, y, z in pts))
+
+
+def las(minor, fmt, points, wkt=b""):
+    """A LAS file after the ASPRS tables (LAS 1.2 / 1.4 R15), as tests/io/las_writer.h writes it."""
+    header_size = 375 if minor >= 4 else 227
+    record_length = {1: 28, 2: 26, 6: 30, 7: 36}[fmt]
+    vlr = b""
+    if wkt:
+        payload = wkt + b"\0"
+        vlr = struct.pack("<H16sHH32s", 0, b"LASF_Projection", 2112, len(payload), b"") + payload
+    h = bytearray(header_size)
+    h[0:4] = b"LASF"
+    h[24], h[25] = 1, minor
+    struct.pack_into("<HIIBH", h, 94, header_size, header_size + len(vlr), 1 if wkt else 0, fmt, record_length)
+    struct.pack_into("<I", h, 107, 0 if minor >= 4 else len(points))
+    struct.pack_into("<3d3d", h, 131, 0.001, 0.001, 0.001, 500000.0, 5000000.0, 0.0)
+    if minor >= 4:
+        struct.pack_into("<Q", h, 247, len(points))
+    body = b""
+    for i, (x, y, z) in enumerate(points):
+        r = bytearray(record_length)
+        struct.pack_into("<3i", r, 0, int(x * 1000), int(y * 1000), int(z * 1000))
+        r[15 if fmt <= 5 else 16] = 2 if i % 2 else 6
+        body += bytes(r)
+    return bytes(h) + vlr + body
+
+
+put("fuzz_point_cloud", "las12.las", b"\x01" + las(2, 1, pts, b'PROJCS["WGS 84 / UTM zone 32N",GEOGCS["WGS 84"]]'))
+put("fuzz_point_cloud", "las14.las", b"\x01" + las(4, 6, pts))
+put("fuzz_point_cloud", "las12_rgb.las", b"\x01" + las(2, 2, pts))
 
 csv = "# views\nx,y,z,yaw_deg,pitch_deg\n0,0,25,0,-90\n10.5,-3,30,45,-60\n"
 put("fuzz_views", "views.csv", b"\x01" + csv.encode())
