@@ -7,3 +7,12 @@ bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=ON
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600
+
+# The short sanitizer stage (docs/reliability.md, "Sanitizers"): the core library with the tests
+# of its readers (meshes, point clouds, LAS, view files, text files) and of the config parser and
+# its limits, under AddressSanitizer + UndefinedBehaviorSanitizer; any report fails the run. The
+# whole suite under them: cmake --preset asan-ubsan && cmake --build --preset asan-ubsan &&
+# ctest --preset asan-ubsan (too long for CI on two cores).
+cmake --preset asan-ubsan
+cmake --build build-asan -j"$(nproc)" --target test_io test_config
+ctest --preset asan-ubsan -R '^(io|config)\.' -j"$(nproc)" --timeout 600

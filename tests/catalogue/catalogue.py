@@ -5,7 +5,8 @@ ends the way a user needs:
 
   * the expected exit code (2 for a usage or input error, 1 for a failure, 0 for the controls);
   * no crash (a signal), no "internal error", no "terminate called";
-  * exactly one "[error]" line on stderr, naming the input (`expect` is a substring of it).
+  * exactly one "[error]" line on stderr, naming the input (`expect` is a substring of it);
+  * `absent` files (e.g. a lock file or a staging directory) do not exist after the run.
 
 Usage: catalogue.py RECONPLAN [GROUP ...]   (no group: all; --list prints the cases)
 Cases of a group run in parallel; each gets its own scratch directory.
@@ -21,9 +22,9 @@ import tempfile
 CASES = []
 
 
-def case(group, name, args, rc=2, expect="", files=None, mkdirs=(), timeout=60):
+def case(group, name, args, rc=2, expect="", files=None, mkdirs=(), timeout=60, absent=()):
     CASES.append(dict(group=group, name=f"{group}.{name}", args=args, rc=rc, expect=expect,
-                      files=files or {}, mkdirs=mkdirs, timeout=timeout))
+                      files=files or {}, mkdirs=mkdirs, timeout=timeout, absent=absent))
 
 
 # --- configs: `reconplan plan -c c.yaml` fails before any stage runs ---------------------------
@@ -130,6 +131,31 @@ case("output", "holds_user_data", ["plan", "-o", "{d}/data"], 2, "data", {"data/
 case("output", "unwritable_parent", ["plan", "-o", "/proc/reconplan-out"], 2, "reconplan-out")
 case("output", "export_missing_plan", ["export", "{d}/nothing"], 2, "nothing")
 case("output", "export_plan_is_file", ["export", "{d}/file"], 2, "file", {"file": "x"})
+
+# Every command that writes a directory (plan, evaluate, proxy, export) stages it and replaces an
+# existing one only if it holds an earlier output of that command; it never replaces one holding
+# its own input, and leaves no lock file or staging directory behind.
+OFF_CUBE = "OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n" \
+           "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n"
+EXPORT_PLAN = {"plan/summary.json": "{}", "plan/views.csv": "x,y,z,yaw_deg,pitch_deg\n0,0,10,0,-90\n",
+               "plan/trajectory.json": '{"format": "reconplan-trajectory", "version": 1, "home": [0, 0, 0], '
+                                       '"distance_m": 0, "duration_s": 0, "images": 0, "flights": []}'}
+case("output", "proxy_holds_user_data", ["proxy", "--input", "{d}/m.off", "-o", "{d}/data"], 2, "data",
+     {"m.off": OFF_CUBE, "data/notes.txt": "mine"})
+case("output", "proxy_output_holds_input", ["proxy", "--input", "{d}/out/m.off", "-o", "{d}/out"], 2, "holds the input",
+     {"out/m.off": OFF_CUBE, "out/proxy.json": "{}"})
+case("output", "proxy_rerun_control", ["proxy", "--input", "{d}/m.off", "-o", "{d}/out"], 0, "",
+     {"m.off": OFF_CUBE, "out/proxy.json": "{}", "out/stale.ply": "old"}, absent=("out/stale.ply", ".out.lock", ".out.incomplete"))
+case("output", "export_over_plan", ["export", "{d}/plan", "-o", "{d}/plan"], 2, "holds the plan directory", EXPORT_PLAN)
+case("output", "export_holds_user_data", ["export", "{d}/plan", "-o", "{d}/data"], 2, "data",
+     dict(EXPORT_PLAN, **{"data/notes.txt": "mine"}))
+case("output", "export_rerun_control", ["export", "{d}/plan"], 0, "",
+     dict(EXPORT_PLAN, **{"plan/export/summary.json": "{}", "plan/export/stale.kml": "old"}),
+     absent=("plan/export/stale.kml", "plan/.export.lock", "plan/.export.incomplete"))
+case("output", "evaluate_holds_user_data", ["evaluate", "--views", "{d}/v.csv", "-o", "{d}/data"], 2, "data",
+     {"v.csv": "x,y,z,yaw_deg,pitch_deg\n0,0,40,0,-90\n", "data/notes.txt": "mine"})
+case("output", "evaluate_over_plan", ["evaluate", "{d}/plan", "-o", "{d}/plan"], 2, "holds the plan directory",
+     dict(EXPORT_PLAN, **{"plan/config.yaml": "seed: 1\n"}))
 
 # --- meshes: `reconplan proxy --input FILE` ---------------------------------------------------
 def mesh(name, filename, content, expect, rc=2, extra=()):
@@ -433,6 +459,9 @@ def run_case(reconplan, c):
                 problems.append(f"{len(error_lines)} error lines, expected exactly one")
             elif c["expect"] and c["expect"].replace("{d}", d) not in error_lines[0]:
                 problems.append(f"the error line does not name '{c['expect']}'")
+        for rel in c["absent"]:
+            if os.path.lexists(os.path.join(d, rel)):
+                problems.append(f"{rel} exists after the run")
         if problems:
             return "; ".join(problems) + "\n    command: " + " ".join(args) + "\n    stderr: " + \
                    err.strip().replace("\n", "\n            ")[-1500:]

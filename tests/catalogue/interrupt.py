@@ -3,7 +3,9 @@
 but <out>.partial with summary.json "status": "interrupted", exit 130; a rerun completes and
 removes the partial one; a SIGTERM during a later rerun exits 143 and leaves the earlier complete
 output unchanged; a second signal ends the run at once; a concurrent run into the same directory
-is refused. Uses a small, fast plan. Usage: interrupt.py RECONPLAN"""
+is refused; a SIGINT inside a long stage (an initial network whose evaluation would take a minute)
+ends the run within seconds, not at the stage's end; a finished run leaves no lock file. Uses a
+small, fast plan. Usage: interrupt.py RECONPLAN"""
 import json
 import os
 import shutil
@@ -74,6 +76,7 @@ def main():
         check(not os.path.exists(out + ".partial"), "the partial output of the interrupted run survived")
         check(summary["outputs"]["views"] == os.path.join(out, "views.csv"),
               f"summary names the staging directory: {summary['outputs']['views']}")
+        check(not os.path.exists(os.path.join(d, ".plan.lock")), "the finished run left its lock file")
         before = open(os.path.join(out, "summary.json")).read()
 
         # 4. SIGTERM during a rerun: exit 143, the earlier complete output unchanged.
@@ -95,7 +98,28 @@ def main():
         rc = p.wait(10)
         check(rc == 130 and time.time() - t0 < 5, f"second SIGINT: exit {rc} after {time.time() - t0:.1f} s")
         check(open(os.path.join(out, "summary.json")).read() == before, "the second SIGINT damaged the earlier output")
-        print("interrupt: all checks passed")
+        # 6. SIGINT inside a long stage: the evaluation of a dense initial network (quadratic in
+        #    the views per sample: about a minute here) stops within seconds, not at its end.
+        long_out = os.path.join(d, "long")
+        p = start(reconplan, long_out, "--set", "initial_views.pattern=uniform", "--set", "initial_views.count=20000",
+                  "--set", "optimizer=none")
+        wait_for(p, "stage initial_views: started")
+        time.sleep(1.0)
+        t0 = time.time()
+        p.send_signal(signal.SIGINT)
+        err = p.stderr.read()
+        rc = p.wait(60)
+        took = time.time() - t0
+        check(rc == 130, f"SIGINT in initial_views: exit {rc}, expected 130\n{err}")
+        check("stage initial_views: done" not in err, f"the stage ran to its end before stopping:\n{err}")
+        check(took < 5, f"SIGINT in initial_views: {took:.1f} s to stop")
+        check("during the initial_views stage" in err, f"the message does not name the stage:\n{err}")
+        partial = long_out + ".partial"
+        check(json.load(open(os.path.join(partial, "summary.json")))["status"] == "interrupted", "no partial summary")
+        check(os.path.exists(os.path.join(partial, "initial_views.csv")), "the initial network is not kept")
+        check(not os.path.exists(long_out) and not os.path.exists(os.path.join(d, ".long.lock")),
+              "the interrupted run left an output directory or its lock file")
+        print(f"interrupt: all checks passed (a SIGINT inside initial_views stopped in {took:.2f} s)")
         return 0
     except AssertionError as e:
         print(f"FAIL {e}")

@@ -7,6 +7,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "../io/temp_dir.h"
 #include "reconplan/util/error.h"
 
@@ -105,6 +107,61 @@ TEST(StagedOutputDirectory, RefusesFilesAndDirectoriesThatAreNotReconplanOutputs
   EXPECT_EQ(read(dir / "data" / "survey.las"), "the user's data");
   fs::create_directories(dir / "empty");
   EXPECT_NO_THROW(StagedOutputDirectory(dir / "empty"));
+}
+
+TEST(StagedOutputDirectory, LeavesNoLockFileBehindAndTheNextRunLocksAgain) {
+  const test::TempDir dir;
+  for (int run = 0; run < 2; ++run) {
+    StagedOutputDirectory output(dir / "plan");
+    EXPECT_TRUE(fs::exists(dir / ".plan.lock"));
+    write(output.staging() / "summary.json", "{}");
+    if (run == 0) output.commit();  // the second run fails: the lock goes with it too
+  }
+  EXPECT_FALSE(fs::exists(dir / ".plan.lock")) << "a finished run left its lock file";
+  EXPECT_FALSE(fs::exists(dir / ".plan.incomplete"));
+  // A lock file left by a killed run is taken over, and removed at the end.
+  write(dir / ".plan.lock", "");
+  { StagedOutputDirectory output(dir / "plan"); }
+  EXPECT_FALSE(fs::exists(dir / ".plan.lock"));
+}
+
+TEST(StagedOutputDirectory, ACommandsOwnMarkerMakesItsEarlierOutputReplaceable) {
+  const test::TempDir dir;
+  fs::create_directories(dir / "proxy");
+  write(dir / "proxy" / "proxy.json", "{}");
+  EXPECT_THROW(StagedOutputDirectory(dir / "proxy"), InputError) << "no summary.json: not a plan output";
+  StagedOutputDirectory proxy(dir / "proxy", "proxy.json");
+  write(proxy.staging() / "proxy.json", "{\"run\": 2}");
+  proxy.commit();
+  EXPECT_EQ(read(dir / "proxy" / "proxy.json"), "{\"run\": 2}");
+}
+
+TEST(StagedOutputDirectory, RefusesToReplaceADirectoryHoldingAnInput) {
+  const test::TempDir dir;
+  fs::create_directories(dir / "plan");
+  write(dir / "plan" / "summary.json", "{}");
+  StagedOutputDirectory output(dir / "plan");
+  try {
+    output.refuse_to_replace(dir / "plan", "plan directory");
+    FAIL() << "export -o PLAN_DIR would replace the plan by its missions";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds the plan directory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(output.refuse_to_replace(dir / "plan" / "sub" / ".." / "cloud.ply", "input"), InputError);
+  EXPECT_NO_THROW(output.refuse_to_replace(dir / "planned.ply", "input")) << "a sibling sharing the prefix";
+  EXPECT_NO_THROW(output.refuse_to_replace(dir / "cloud.ply", "input"));
+  EXPECT_NO_THROW(output.refuse_to_replace({}, "input"));
+}
+
+TEST(StagedOutputDirectory, RebasesTheStagingPathsOfASummary) {
+  const test::TempDir dir;
+  StagedOutputDirectory output(dir / "plan");
+  nlohmann::json summary = {{"outputs", {{"views", (output.staging() / "views.csv").string()}}},
+                            {"list", {(output.staging() / "a.kml").string(), "elsewhere/a.kml"}}};
+  output.rebase_paths(summary);
+  EXPECT_EQ(summary["outputs"]["views"], (dir / "plan" / "views.csv").string());
+  EXPECT_EQ(summary["list"][0], (dir / "plan" / "a.kml").string());
+  EXPECT_EQ(summary["list"][1], "elsewhere/a.kml");
 }
 
 }  // namespace

@@ -24,11 +24,13 @@
 #include "reconplan/cli/common.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/pipeline/camera_section.h"
+#include "reconplan/pipeline/output_directory.h"
 #include "reconplan/pipeline/plan_engine.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
 #include "reconplan/planning/initial_views_config.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
 #include "reconplan/util/text_file.h"
 
 namespace reconplan::cli {
@@ -125,6 +127,11 @@ int run_evaluate(EvaluateOptions o) {
       : of_plan         ? std::filesystem::path(o.plan_dir) / "evaluate"
                         : std::filesystem::path(root.has("output_dir") ? root.at("output_dir").as_string() : "out") /
                               "evaluate";
+  // Written into a staging directory and renamed into place when complete (output_directory.h),
+  // so that a failed or interrupted evaluation never leaves a directory that looks complete.
+  StagedOutputDirectory output(out_dir);
+  if (of_plan) output.refuse_to_replace(o.plan_dir, "plan directory");
+  output.refuse_to_replace(o.views, "view file");
   const PluginRegistry registry = discover_plugins(o.config, root);
   const Camera camera = camera_from_parameters(bind_parameters(camera_schema(), section(root, "camera"), "camera"));
   const nlohmann::json plan = of_plan ? plan_summary(o.plan_dir) : nlohmann::json();
@@ -160,9 +167,10 @@ int run_evaluate(EvaluateOptions o) {
   summary["engine"] = session->describe();
   summary["figures"] = to_json(figures);
   summary["h_max"] = h_max;
-  summary["outputs"] = write_evaluation_outputs(out_dir, "", session->samples, h, h_max);
-  write_views(out_dir / "views.csv", views);
-  summary["outputs"]["views_csv"] = (out_dir / "views.csv").string();
+  const std::filesystem::path& staging = output.staging();
+  summary["outputs"] = write_evaluation_outputs(staging, "", session->samples, h, h_max);
+  write_views(staging / "views.csv", views);
+  summary["outputs"]["views_csv"] = (staging / "views.csv").string();
   summary["statistics"] = session->backend->statistics();
   const nlohmann::json planned = of_plan ? planned_figures(plan) : nlohmann::json();
   if (of_plan) {
@@ -171,8 +179,10 @@ int run_evaluate(EvaluateOptions o) {
   }
   summary["seconds"] = {{"set_views", set_views_s},
                         {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-  const auto summary_path = out_dir / "summary.json";
-  write_json_file(summary_path, summary);
+  output.rebase_paths(summary);
+  write_json_file(staging / "summary.json", summary);
+  Termination::throw_if_cancelled("before the evaluation was complete; nothing was written");
+  output.commit();
 
   std::printf("%s\n", format_figures(figures, h_max).c_str());
   if (of_plan && !planned.is_null()) {
@@ -181,7 +191,7 @@ int run_evaluate(EvaluateOptions o) {
                                          : "DIFFERENT from the plan's summary.json (see planned_figures)");
     if (!same) spdlog::warn("evaluate: the figures differ from those the plan recorded in summary.json");
   }
-  std::printf("written     %s\n", out_dir.string().c_str());
+  std::printf("written     %s\n", output.target().string().c_str());
   return 0;
 }
 

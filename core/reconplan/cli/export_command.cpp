@@ -19,7 +19,10 @@
 #include "reconplan/cli/common.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/mission/plan_missions.h"
+#include "reconplan/pipeline/output_directory.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
+#include "reconplan/util/text_file.h"
 
 namespace reconplan::cli {
 namespace {
@@ -146,12 +149,23 @@ int run_export(const ExportOptions& options) {
     throw InputError("export: " + trajectory_path.string() + ": unexpected content (" + e.what() +
                      "); re-run `reconplan plan` to write a fresh trajectory.json");
   }
-  const fs::path out_dir = options.output_dir.empty() ? plan_dir / "export" : fs::path(options.output_dir);
+  // Written into a staging directory and renamed into place when complete (output_directory.h);
+  // its summary.json lists the files and marks the directory as an export that a rerun replaces.
+  StagedOutputDirectory output(options.output_dir.empty() ? plan_dir / "export" : fs::path(options.output_dir));
+  output.refuse_to_replace(plan_dir, "plan directory");
   const MissionSummary summary = write_missions(views, trajectory, camera, mission.mission, mission.flights, geofence,
-                                                out_dir, frame.get(), std::move(warnings));
+                                                output.staging(), frame.get(), std::move(warnings));
+  nlohmann::json summary_json = summary.to_json();
+  summary_json["command"] = "export";
+  summary_json["plan_dir"] = plan_dir.string();
+  summary_json["status"] = "complete";
+  output.rebase_paths(summary_json);
+  write_json_file(output.staging() / "summary.json", summary_json);
+  Termination::throw_if_cancelled("before the export was complete; nothing was written");
+  output.commit();
   spdlog::info("export: {} flights, {} images, {:.0f} m, {:.1f} min -> {} files in {}", trajectory.flights.size(),
                trajectory.images, trajectory.distance_m, trajectory.duration_s / 60.0, summary.files.size(),
-               out_dir.string());
+               output.target().string());
   return 0;
 }
 

@@ -74,7 +74,13 @@ int main(int argc, char** argv) {
 
   try {
     for (auto& [sub, run] : runners) {
-      if (sub->parsed()) return run();
+      if (sub->parsed()) {
+        const int code = run();
+        // A command without safe points of its own (bench, render) ran to its end on results a
+        // Ctrl-C may have cut short: it reports the interruption instead of success.
+        Termination::throw_if_cancelled("before the command finished; its results are incomplete");
+        return code;
+      }
     }
   } catch (const Error& e) {
     spdlog::error("{}", e.what());

@@ -19,11 +19,13 @@
 #include "reconplan/cli/command.h"
 #include "reconplan/util/file_format.h"
 #include "reconplan/geometry/mesh_io.h"
+#include "reconplan/pipeline/output_directory.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/proxy/proxy_builder.h"
 #include "reconplan/proxy/proxy_evaluation.h"
 #include "reconplan/scene/scene_presets.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
 #include "reconplan/util/text_file.h"
 
 namespace reconplan::cli {
@@ -102,6 +104,12 @@ int run_proxy(const ProxyCommandOptions& o) {
   options.simplify = !o.no_simplify;
   options.remesh = o.remesh;
 
+  // Written into a staging directory and renamed into place when complete (output_directory.h);
+  // proxy.json marks an earlier proxy output that may be replaced.
+  StagedOutputDirectory output(o.output, "proxy.json");
+  output.refuse_to_replace(o.input, "input");
+  output.refuse_to_replace(o.geofence, "geofence");
+
   std::unique_ptr<UrbanScene> scene;
   if (!o.preset.empty()) {
     spdlog::info("generating scene '{}' (seed {})", o.preset, o.seed);
@@ -123,8 +131,7 @@ int run_proxy(const ProxyCommandOptions& o) {
   const double airspace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - air_start).count();
   const std::size_t total_peak = proxy::peak_memory_bytes();
 
-  const std::filesystem::path dir = o.output;
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path& dir = output.staging();
   write_mesh(dir / "proxy.ply", result.mesh);
   write_dsm_geotiff(dir / "proxy_dsm.tif", result.height_map, result.georeference);
   const TriangleMesh boundary = airspace->boundary_mesh();
@@ -143,6 +150,8 @@ int run_proxy(const ProxyCommandOptions& o) {
     if (o.evaluate) stats["roof_distance"] = proxy::roof_distance(result.mesh, *scene).to_json();
   }
   write_json(dir / "proxy.json", stats);
+  Termination::throw_if_cancelled("before the proxy was complete; nothing was written");
+  output.commit();
 
   const auto& grid = stats["grid"];
   std::printf("proxy        %s%s\n", proxy::proxy_source_name(options.source),
@@ -171,7 +180,7 @@ int run_proxy(const ProxyCommandOptions& o) {
                 d["truth_to_proxy_mean_m"].get<double>(), d["proxy_to_truth_max_m"].get<double>(),
                 d["proxy_to_truth_mean_m"].get<double>());
   }
-  std::printf("written      %s/{proxy.ply, proxy_dsm.tif, airspace.ply, proxy.json}\n", dir.string().c_str());
+  std::printf("written      %s/{proxy.ply, proxy_dsm.tif, airspace.ply, proxy.json}\n", output.target().string().c_str());
   return 0;
 }
 

@@ -17,6 +17,7 @@
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/heuristic_loops.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
 
 namespace reconplan {
 
@@ -43,6 +44,10 @@ class PairHeuristic : public Heuristic {
     }
     const Pair pair = pair_;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      // Quadratic in the views per sample: with many views (a city's initial network) this runs
+      // for minutes. After Ctrl-C the values are left unfinished; the caller's next safe point
+      // (Termination::throw_if_cancelled) discards them.
+      if (Termination::cancel_requested()) return;
       for (std::size_t k = r.begin(); k < r.end(); ++k) {
         const std::uint32_t s = samples.empty() ? static_cast<std::uint32_t>(k) : samples[k];
         h_out[k] = list_value(lists.rays + lists.offset[s], lists.count[s], pair);

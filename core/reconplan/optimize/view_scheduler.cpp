@@ -579,7 +579,14 @@ OptimizationResult ViewScheduler::solve(const Termination& termination) {
     }
   }
   if (result.history.empty() || result.history.back().iteration != iteration) record(iteration);
-  progress.finish(format_status(figures, elapsed() > 0 ? iteration / elapsed() : 0.0, 0, num_alive()));
+  // The counter shows where the run ended: a run that converged (or was stopped) before
+  // max_iterations does not claim to have run them all.
+  progress.update(iteration);
+  const std::string ended = reason == "max_iterations" ? std::string()
+                            : reason == "converged"    ? "converged at iteration " + std::to_string(iteration) + ", "
+                                                       : reason + " at iteration " + std::to_string(iteration) + ", ";
+  progress.finish(ended + format_status(figures, elapsed() > 0 ? iteration / elapsed() : 0.0, 0, num_alive()),
+                  reason == "max_iterations");
 
   for (std::uint32_t id = 0; id < views_.size(); ++id) {
     if (!views_[id].removed) result.views.push_back(backend.view(id));

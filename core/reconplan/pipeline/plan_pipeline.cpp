@@ -50,17 +50,6 @@ std::filesystem::path output_dir_of(const ConfigNode& root, const PlanRunOptions
   return node ? std::filesystem::path(node->text()) : std::filesystem::path("out/default");
 }
 
-/// Replaces the prefix `from` by `to` in every string of `json` that starts with it: the summary
-/// names the files where they end up, not in the staging directory they were written to.
-void rebase_paths(nlohmann::json& json, const std::string& from, const std::string& to) {
-  if (json.is_string()) {
-    const std::string& text = json.get_ref<const std::string&>();
-    if (text.compare(0, from.size(), from) == 0) json = to + text.substr(from.size());
-  } else if (json.is_structured()) {
-    for (auto& item : json) rebase_paths(item, from, to);
-  }
-}
-
 nlohmann::json figures_json(const EngineFigures& figures, float h_max) {
   spdlog::info("{}", format_figures(figures, h_max));
   return to_json(figures);
@@ -169,9 +158,12 @@ void run_stages(const ConfigNode& root, const PluginRegistry& registry, const st
                        "against airspace.ceiling_above_ground_m and the scene)");
     }
     views = network.views;
-    call_plugin(plugin_label(section(root, "backend"), "backend"), [&] { backend.set_views(views); });
     write_views(out / "initial_views.csv", views);
     files["initial_views"] = (out / "initial_views.csv").string();
+    // Quadratic in the views per sample: minutes for a large network. Ctrl-C cuts it short
+    // (pair_heuristic.h) and its unfinished figures are not reported.
+    call_plugin(plugin_label(section(root, "backend"), "backend"), [&] { backend.set_views(views); });
+    Termination::throw_if_cancelled("during the initial_views stage (initial_views.csv is kept, its figures are not)");
     nlohmann::json result{{"views", views.size()}, {"moved_into_airspace", network.moved}, {"dropped", network.dropped}};
     result["figures"] = figures_json(backend.figures(), h_max);
     result["outputs"] = write_evaluation_outputs(out, "initial_", session->samples, backend.sample_values(), h_max);
@@ -209,7 +201,9 @@ void run_stages(const ConfigNode& root, const PluginRegistry& registry, const st
         }
       }
       views = result.views;
-      backend.set_views(views);
+      // A fresh evaluation of the final views; after Ctrl-C the optimizer's own (incrementally
+      // updated) state of the same views is reported instead, as a full one would be cut short.
+      if (!Termination::cancel_requested()) backend.set_views(views);
       nlohmann::json json{{"views", views.size()}, {"iterations", result.iterations},
                           {"candidate_evaluations", result.candidate_evaluations},
                           {"termination", result.termination_reason}, {"details", result.details}};
@@ -301,7 +295,6 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
   summary = {{"version", kVersion}, {"status", "running"}, {"config", root.to_json()},
              {"output_dir", output.target().string()}, {"stages", nlohmann::json::object()},
              {"results", nlohmann::json::object()}, {"outputs", nlohmann::json::object()}};
-  const std::string staging = output.staging().string();
   try {
     run_stages(root, registry, output.staging(), options, summary);
   } catch (const Interrupted& e) {
@@ -311,7 +304,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
     summary["status"] = "interrupted";
     summary["partial"] = true;
     summary["interruption"] = e.what();
-    rebase_paths(summary, staging, kept.string());
+    output.rebase_paths(summary, kept);
     write_json_file(output.staging() / "summary.json", summary);
     const std::filesystem::path where = output.keep_partial();
     throw Interrupted(std::string(e.what()) + "; what finished is in " + where.string() +
@@ -322,7 +315,7 @@ PlanOutcome run_plan(const ConfigNode& root, const PlanRunOptions& options) {
                       e.exit_code() - 128);
   }
   summary["status"] = "complete";
-  rebase_paths(summary, staging, output.target().string());
+  output.rebase_paths(summary);
   write_json_file(output.staging() / "summary.json", summary);
   output.commit();
   return outcome;

@@ -15,6 +15,7 @@
 #include "reconplan/trajectory/flights.h"
 #include "reconplan/trajectory/leg_router.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
 
 namespace reconplan {
 namespace {
@@ -168,6 +169,8 @@ class FlightBuilder {
   void build() {
     std::vector<char> ever_rerouted(legs_.size(), 0);
     for (int iteration = 0;; ++iteration) {
+      // A safe point of Ctrl-C: a fit and its safety check over thousands of legs take seconds.
+      Termination::throw_if_cancelled("during the trajectory stage");
       fit();
       const std::vector<char> safe = legs_safe();
       std::vector<std::size_t> unsafe;
