@@ -201,12 +201,16 @@ void run_stages(const ConfigNode& root, const PluginRegistry& registry, const st
         }
       }
       views = result.views;
-      // A fresh evaluation of the final views; after Ctrl-C the optimizer's own (incrementally
-      // updated) state of the same views is reported instead, as a full one would be cut short.
-      if (!Termination::cancel_requested()) backend.set_views(views);
       nlohmann::json json{{"views", views.size()}, {"iterations", result.iterations},
                           {"candidate_evaluations", result.candidate_evaluations},
                           {"termination", result.termination_reason}, {"details", result.details}};
+      if (Termination::cancel_requested()) {
+        // Ctrl-C: the views so far and the objective history are kept (views.csv follows); a
+        // fresh evaluation of them would be cut short (pair_heuristic.h), so no figures.
+        json["outputs"] = write_objective_history(out, result);
+        return json;
+      }
+      backend.set_views(views);
       json["figures"] = figures_json(backend.figures(), h_max);
       json["outputs"] = write_evaluation_outputs(out, "", session->samples, backend.sample_values(), h_max);
       json["outputs"].update(write_objective_history(out, result));

@@ -353,7 +353,9 @@ class Layout {
 
   /// The ring of a structure's open face (the opening in the wall it is attached to).
   static std::vector<Vec3d> open_face(const StructurePlan& s, std::pair<int, int> open) {
-    const auto [axis, side] = open;
+    // Not a structured binding: the lambda below captures it, which clang before 16 refuses (the
+    // fuzz build, scripts/fuzz.sh, uses Debian's clang 14).
+    const int axis = open.first, side = open.second;
     const int other = 1 - axis;
     const Vec3d lo = s.box.min(), hi = s.box.max();
     const double w = side == 0 ? lo[axis] : hi[axis];

@@ -19,6 +19,7 @@
 #include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/termination.h"
 
 namespace reconplan::cpu {
 
@@ -345,6 +346,9 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   std::vector<std::vector<ObservationRay>> rays_of_view(poses.size());
   arena_->execute([&] {
     tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t v) {
+      // Seconds to minutes for a large network: after Ctrl-C the rest is skipped and the
+      // caller's next safe point discards the unfinished state (as in pair_heuristic.h).
+      if (Termination::cancel_requested()) return;
       samples_of_view[v] = gather_visible(frustum_filter(poses[v]));
       rays_of_view[v] = observation_rays(poses[v].position, samples_of_view[v], static_cast<std::uint32_t>(v));
     });
