@@ -60,8 +60,8 @@ for f in "${sources[@]}"; do objects+=("$out/obj/$(echo "${f%.cpp}" | tr / _).o"
 # Objects get the sanitizer and coverage instrumentation but no libFuzzer main (fuzzer-no-link).
 printf '%s\n' "${sources[@]}" | xargs -P "$jobs" -I{} bash -c '
   obj="$0/obj/$(echo "${1%.cpp}" | tr / _).o"; shift 2
-  "$@" -fsanitize=fuzzer-no-link -c "{}" -o "$obj" || { echo "failed: {}" >&2; exit 255; }' \
-  "$out" "{}" "${launcher[@]}" "$CXX" "${flags[@]}"
+  "$@" -fsanitize=fuzzer-no-link -c "{}" -o "$obj" || { echo "failed: {}" >&2; exit 1; }' \
+  "$out" "{}" "${launcher[@]}" "$CXX" "${flags[@]}" || { echo "fuzz.sh: some sources did not compile" >&2; exit 1; }
 rm -f "$out/libreconplan_fuzz.a"
 ar rcs "$out/libreconplan_fuzz.a" "${objects[@]}"
 
