@@ -16,6 +16,7 @@
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
 #include "reconplan/util/progress.h"
+#include "reconplan/util/termination.h"
 
 namespace reconplan::cpu {
 
@@ -364,6 +365,9 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   std::atomic<std::size_t> gathered{0};
   arena_->execute([&] {
     tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t v) {
+      // Seconds to minutes for a large network: after Ctrl-C the rest is skipped and the
+      // caller's next safe point discards the unfinished state (as in pair_heuristic.h).
+      if (Termination::cancel_requested()) return;
       samples_of_view[v] = gather_visible(frustum_filter(poses[v]));
       progress.update(++gathered);
     });
