@@ -33,4 +33,30 @@ RECONPLAN_HD float h_after_change(float h, float signed_delta, unsigned count_af
   return v > 0.0f ? v : 0.0f;
 }
 
+/// A sample's h and observation count as they would be without one of the views that see it, whose
+/// ray contributes `view_delta_h` (its pair terms): what deactivating the view leaves. Candidates
+/// that replace a moving view are scored against this state.
+struct SampleState {
+  float h;
+  unsigned count;
+};
+RECONPLAN_HD SampleState state_without_view(float h, unsigned count, float view_delta_h) {
+  return {h_after_change(h, -1.0f * view_delta_h, count - 1), count - 1};
+}
+
+/// The gain (−ΔO, > 0 is better) of one sample when a candidate's ray joins its list: its cost
+/// before minus its cost with the ray's pair terms `delta_h` added (the orientation search sums
+/// these over the samples in a frustum).
+RECONPLAN_HD float addition_gain(float h, unsigned count, float delta_h, ObjectiveParams p) {
+  return sample_cost(h, count, p) - sample_cost(h + delta_h, count + 1, p);
+}
+
+/// ΔO of one sample (≥ 0 for a useful view) when a view's ray, with pair terms `delta_h`, leaves
+/// its list of `count` rays: removal_delta sums these over the view's samples.
+RECONPLAN_HD double removal_change(float h, unsigned count, float delta_h, ObjectiveParams p) {
+  const float v = h - delta_h;
+  const float after = v > 0.0f ? v : 0.0f;
+  return double(sample_cost(after, count - 1, p)) - double(sample_cost(h, count, p));
+}
+
 }  // namespace reconplan

@@ -87,14 +87,14 @@ void CpuBackend::setup(const EngineScene& scene) {
   if (o.threads < 0) throw ConfigError("engine.threads must be >= 0 (0 = all hardware threads)");
   scene_ = scene;
   objective_params_ = o.objective;
-  max_distance_ = static_cast<float>(scene.heuristic->max_distance_m());
-  if (!(max_distance_ > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
-  cos_max_observation_ = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
-  frustum_ = frustum_shape(scene.camera, o.fov_margin_deg);
-  half_diagonal_rad_ = frustum_half_diagonal_rad(frustum_);
+  limits_.max_distance_m = static_cast<float>(scene.heuristic->max_distance_m());
+  if (!(limits_.max_distance_m > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
+  limits_.cos_max_angle = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
+  limits_.frustum = frustum_shape(scene.camera, o.fov_margin_deg);
+  search_band_ = elevation_band(o.min_pitch_deg, o.max_pitch_deg, frustum_half_diagonal_rad(limits_.frustum));
 
   OrientationSearchSettings search;
-  search.frustum = frustum_;
+  search.frustum = limits_.frustum;
   search.min_pitch_deg = o.min_pitch_deg;
   search.max_pitch_deg = o.max_pitch_deg;
   search.resolution_deg = o.orientation_resolution_deg;
@@ -105,7 +105,7 @@ void CpuBackend::setup(const EngineScene& scene) {
   arena_->execute([&] {
     validate_mesh(*scene.proxy, "proxy mesh");
     embree_ = std::make_unique<EmbreeScene>(*scene.proxy);
-    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, max_distance_ / 10.0);
+    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, limits_.max_distance_m / 10.0);
     grid_ = std::make_unique<SampleGrid>(samples.positions, static_cast<float>(cell));
   });
 
@@ -127,7 +127,7 @@ void CpuBackend::setup(const EngineScene& scene) {
   ready_ = true;
   set_views({});
   spdlog::debug("cpu backend: {} samples in {} cells of {:.2f} m, d_max {:.1f} m", n, grid_->num_cells(),
-                grid_->cell_size(), max_distance_);
+                grid_->cell_size(), limits_.max_distance_m);
 }
 
 std::string CpuBackend::description() const {
@@ -139,18 +139,16 @@ std::string CpuBackend::description() const {
 CpuBackend::Filter CpuBackend::frustum_filter(const ViewPose& pose) const {
   Filter f;
   f.centre = pose.position.cast<float>();
-  f.shape = Filter::Shape::Frustum;
-  f.rotation = camera_rotation(pose);
-  for (int a = 0; a < 3; ++a) f.axis[a] = f.rotation.forward[a];
-  f.cos_cone = static_cast<float>(std::cos(half_diagonal_rad_));
+  f.region = frustum_region(pose);
+  const CameraRotation& rot = f.region.rotation;
   // Outward plane normals in camera coordinates (x right, y down, z forward), mapped to the world
   // by the transposed rotation: n_world = n.x·right + n.y·down + n.z·forward.
-  const float tw = frustum_.tan_half_width, th = frustum_.tan_half_height;
+  const float tw = limits_.frustum.tan_half_width, th = limits_.frustum.tan_half_height;
   const float camera_normals[5][3] = {{1, 0, -tw}, {-1, 0, -tw}, {0, 1, -th}, {0, -1, -th}, {0, 0, -1}};
   for (int i = 0; i < 5; ++i) {
     for (int a = 0; a < 3; ++a) {
-      f.planes[i][a] = camera_normals[i][0] * f.rotation.right[a] + camera_normals[i][1] * f.rotation.down[a] +
-                       camera_normals[i][2] * f.rotation.forward[a];
+      f.planes[i][a] = camera_normals[i][0] * rot.right[a] + camera_normals[i][1] * rot.down[a] +
+                       camera_normals[i][2] * rot.forward[a];
     }
   }
   return f;
@@ -171,26 +169,12 @@ bool CpuBackend::cell_outside_frustum(const Filter& f, std::uint32_t cell) const
 
 std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vector<RTCRay>* rays_out) const {
   std::vector<std::uint32_t> cells;
-  grid_->cells_in_ball(f.centre, max_distance_, cells);
-  // Cell culling: a cell can only hold visible samples if its bounding sphere meets the cone.
-  const bool cone_cull = f.shape != Filter::Shape::ElevationBand && f.cos_cone > -1.0f;
-  const double cone_angle = std::acos(std::clamp(double(f.cos_cone), -1.0, 1.0));
+  grid_->cells_in_ball(f.centre, limits_.max_distance_m, cells);
   std::vector<std::uint32_t> kept;
   kept.reserve(cells.size());
   for (std::uint32_t c : cells) {
     if (f.only_open && open_in_cell_[c] == 0 && !(f.moving && f.moving->opens_cell[c])) continue;
-    if (f.shape == Filter::Shape::Frustum) {
-      if (cell_outside_frustum(f, c)) continue;
-    } else if (cone_cull) {
-      const Box3f& box = grid_->cell_box(c);
-      const Vec3f d = box.center() - f.centre;
-      const double dist = d.norm(), radius = 0.5 * box.diagonal().norm();
-      if (dist > radius) {
-        const double cosang = (d.x() * f.axis[0] + d.y() * f.axis[1] + d.z() * f.axis[2]) / dist;
-        const double ang = std::acos(std::clamp(cosang, -1.0, 1.0));
-        if (ang - std::asin(std::min(1.0, radius / dist)) > cone_angle) continue;
-      }
-    }
+    if (f.region.use_frustum && cell_outside_frustum(f, c)) continue;
     kept.push_back(c);
   }
   // Chunks of consecutive cells with about kChunkSamples samples each.
@@ -205,7 +189,6 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
   std::vector<std::vector<std::uint32_t>> found(num_chunks);
   std::vector<std::vector<RTCRay>> found_rays(rays_out ? num_chunks : 0);
   std::atomic<std::uint64_t> cast{0};
-  const float r2 = max_distance_ * max_distance_;
   const float eps = static_cast<float>(ray_epsilon_m_);
   const float centre[3] = {f.centre.x(), f.centre.y(), f.centre.z()};
   const bool open_only = f.only_open;
@@ -221,30 +204,15 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
       for (std::uint32_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
         const std::uint32_t c = kept[i];
         for (std::uint32_t s = grid_->cell_begin(c); s < grid_->cell_end(c); ++s) {
-          if (open_only && !(h_[s] < h_max)) {
+          if (open_only && !sample_is_open(h_[s], h_max)) {
             // Saturated, unless only the moving view keeps it there (the state without it decides).
             const float* without = moving ? moving->find(s) : nullptr;
-            if (!without || !(*without < h_max)) continue;
+            if (!without || !sample_is_open(*without, h_max)) continue;
           }
-          const float vx = px_[s] - centre[0], vy = py_[s] - centre[1], vz = pz_[s] - centre[2];
-          const float d2 = vx * vx + vy * vy + vz * vz;
-          if (d2 > r2 || d2 <= 0.0f) continue;
-          const float d = std::sqrt(d2);
-          // Facing: the angle between the normal and the direction to the camera is small enough.
-          if (-(nx_[s] * vx + ny_[s] * vy + nz_[s] * vz) <= cos_max_observation_ * d) continue;
-          switch (f.shape) {
-            case Filter::Shape::Frustum: {
-              float cx, cy, cz;
-              f.rotation.apply(vx, vy, vz, &cx, &cy, &cz);
-              if (!in_frustum(cx, cy, cz, frustum_)) continue;
-              break;
-            }
-            case Filter::Shape::Cone:
-              if (vx * f.axis[0] + vy * f.axis[1] + vz * f.axis[2] < f.cos_cone * d) continue;
-              break;
-            case Filter::Shape::ElevationBand:
-              if (vz < f.min_uz * d || vz > f.max_uz * d) continue;
-              break;
+          float dist;
+          if (!passes_visibility_tests(px_[s] - centre[0], py_[s] - centre[1], pz_[s] - centre[2], nx_[s], ny_[s],
+                                       nz_[s], limits_, f.region, dist)) {
+            continue;
           }
           const float p[3] = {px_[s], py_[s], pz_[s]};
           RTCRay ray;
@@ -456,33 +424,22 @@ CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::uint32_t s = samples[k];
     m.index_of[s] = static_cast<std::int32_t>(k);
-    m.h_without[k] = h_after_change(h_[s], -1.0f * delta_h[k], store_.count(s) - 1);  // as deactivate_one
-    if (m.h_without[k] < h_max) m.opens_cell[cell_of_[s]] = 1;
+    m.h_without[k] = state_without_view(h_[s], store_.count(s), delta_h[k]).h;  // as deactivate_one
+    if (sample_is_open(m.h_without[k], h_max)) m.opens_cell[cell_of_[s]] = 1;
   }
   return m;
 }
 
 CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingView* moving) const {
-  Filter f;
-  f.centre = q.position.cast<float>();
-  f.only_open = true;
-  f.moving = moving;
   ViewPose fixed;
   fixed.position = q.position;
   fixed.yaw_deg = q.yaw_deg;
   fixed.pitch_deg = q.pitch_deg;
-  if (q.search_orientation) {
-    // Only directions that some frustum within the pitch range can contain.
-    const double lo = (scene_.options.min_pitch_deg * kDeg) - half_diagonal_rad_;
-    const double hi = (scene_.options.max_pitch_deg * kDeg) + half_diagonal_rad_;
-    f.shape = Filter::Shape::ElevationBand;
-    f.min_uz = lo <= -std::numbers::pi / 2 ? -1.0f : static_cast<float>(std::sin(lo));
-    f.max_uz = hi >= std::numbers::pi / 2 ? 1.0f : static_cast<float>(std::sin(hi));
-  } else {
-    f = frustum_filter(fixed);
-    f.only_open = true;
-    f.moving = moving;
-  }
+  // Searched: only directions that some frustum within the pitch range can contain.
+  Filter f = frustum_filter(fixed);
+  if (q.search_orientation) f.region = search_band_;
+  f.only_open = true;
+  f.moving = moving;
   const std::vector<std::uint32_t> ids = gather_visible(f);
 
   std::vector<RayGainQuery> queries(ids.size());
@@ -500,13 +457,9 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
   scene_.heuristic->ray_gains(store_.view(), queries, gain);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const std::uint32_t s = ids[k];
-    unsigned n = store_.count(s);
-    float h = h_[s];
-    if (const float* without = moving ? moving->find(s) : nullptr) {  // the state without the moving view
-      h = *without;
-      --n;
-    }
-    gain[k] = sample_cost(h, n, objective_params_) - sample_cost(h + gain[k], n + 1, objective_params_);
+    SampleState state{h_[s], store_.count(s)};
+    if (const float* without = moving ? moving->find(s) : nullptr) state = {*without, state.count - 1};
+    gain[k] = addition_gain(state.h, state.count, gain[k], objective_params_);
   }
   const GainDirections dirs{dx, dy, dz, gain};
   const OrientationChoice choice =
@@ -558,9 +511,7 @@ double CpuBackend::removal_delta(std::uint32_t id) {
     const std::vector<float> dh = h_changes(view.samples, observation_rays(view.pose.position, view.samples, id));
     for (std::size_t k = 0; k < dh.size(); ++k) {
       const std::uint32_t s = view.samples[k];
-      const unsigned n = store_.count(s);
-      const float h_after = std::max(0.0f, h_[s] - dh[k]);
-      delta += double(sample_cost(h_after, n - 1, objective_params_)) - sample_cost(h_[s], n, objective_params_);
+      delta += removal_change(h_[s], store_.count(s), dh[k], objective_params_);
     }
   });
   return delta;

@@ -24,6 +24,7 @@
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/orientation_search.h"
 #include "reconplan/engine/sample_grid.h"
+#include "reconplan/engine/visibility_rule.h"
 
 namespace reconplan::cpu {
 
@@ -77,11 +78,7 @@ class CpuBackend final : public Backend {
 
   struct Filter {
     Vec3f centre = Vec3f::Zero();
-    enum class Shape { Frustum, Cone, ElevationBand } shape = Shape::Frustum;
-    CameraRotation rotation{};   ///< Frustum
-    float axis[3] = {0, 0, -1};  ///< Cone (and cell culling of Frustum)
-    float cos_cone = -1.0f;      ///< Cone and cell culling
-    float min_uz = -1.0f, max_uz = 1.0f;  ///< ElevationBand: z of the unit direction camera → sample
+    ViewRegion region;           ///< the directions accepted (engine/visibility_rule.h)
     bool only_open = false;      ///< skip samples with h ≥ h_max (their gain is 0 whatever happens)
     const MovingView* moving = nullptr;  ///< only_open: also keep its samples (without it they may be open)
     /// Frustum: world-space normals of its four side planes and its image plane, pointing out of
@@ -129,10 +126,8 @@ class CpuBackend final : public Backend {
   std::unique_ptr<EmbreeScene> embree_;
   std::unique_ptr<SampleGrid> grid_;
   std::unique_ptr<OrientationSearch> search_;
-  FrustumShape frustum_{};
-  double half_diagonal_rad_ = 0.0;
-  float max_distance_ = 0.0f;
-  float cos_max_observation_ = 0.0f;
+  VisibilityLimits limits_;
+  ViewRegion search_band_;  ///< the orientation search's elevation band
   ObjectiveParams objective_params_;
 
   // samples in internal (cell) order

@@ -10,6 +10,7 @@
 #include <embree3/rtcore.h>
 
 #include "reconplan/engine/backend.h"
+#include "reconplan/engine/visibility_rule.h"
 #include "reconplan/geometry/mesh.h"
 
 namespace reconplan::cpu {
@@ -49,7 +50,7 @@ inline void make_segment_ray(const float from[3], const float to[3], float epsil
   r.dir_x = to[0] - from[0], r.dir_y = to[1] - from[1], r.dir_z = to[2] - from[2];
   const float len = std::sqrt(r.dir_x * r.dir_x + r.dir_y * r.dir_y + r.dir_z * r.dir_z);
   r.tnear = 0.0f;
-  r.tfar = len > epsilon_m ? 1.0f - epsilon_m / len : 0.0f;
+  r.tfar = occlusion_segment_end(len, epsilon_m);
   r.time = 0.0f;
   r.mask = 0xFFFFFFFFu;
   r.id = 0;

@@ -150,8 +150,7 @@ struct DeviceState {
   std::unique_ptr<DeviceOrientationTables> tables;
   VisibilityRules rules;
   ObjectiveParams params;
-  double half_diagonal_rad = 0.0;
-  float min_uz = -1.0f, max_uz = 1.0f;  ///< elevation band of the orientation search
+  ViewRegion search_band;  ///< the orientation search's elevation band
 
   // observation lists and per-sample state (internal order)
   DeviceBuffer<ObservationRay> rays;
@@ -235,13 +234,10 @@ struct DeviceState {
   DeviceCandidate frustum_candidate(const ViewPose& pose, std::uint32_t view_id, bool only_open) const {
     DeviceCandidate c{};
     for (int a = 0; a < 3; ++a) c.position[a] = static_cast<float>(pose.position[a]);
-    c.use_frustum = 1;
     c.view_id = view_id;
     c.only_open = only_open ? 1u : 0u;
     c.moving_view = kCandidateViewId;
-    c.min_uz = -1.0f;
-    c.max_uz = 1.0f;
-    c.rotation = camera_rotation(pose);
+    c.region = frustum_region(pose);
     return c;
   }
   VisibilityRules rules_now() {
@@ -334,19 +330,17 @@ void CudaBackend::setup(const EngineScene& scene) {
   check_cuda(cudaStreamCreate(&d->stream), "creating a CUDA stream");
 
   d->params = o.objective;
-  d->rules.max_distance_m = static_cast<float>(scene.heuristic->max_distance_m());
-  if (!(d->rules.max_distance_m > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
-  d->rules.cos_max_angle = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
-  d->rules.frustum = frustum_shape(scene.camera, o.fov_margin_deg);
+  VisibilityLimits& limits = d->rules.limits;
+  limits.max_distance_m = static_cast<float>(scene.heuristic->max_distance_m());
+  if (!(limits.max_distance_m > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
+  limits.cos_max_angle = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
+  limits.frustum = frustum_shape(scene.camera, o.fov_margin_deg);
   d->rules.ray_epsilon_m = static_cast<float>(ray_epsilon_m_);
   d->rules.h_max = o.objective.h_max;
-  d->half_diagonal_rad = frustum_half_diagonal_rad(d->rules.frustum);
-  const double lo = o.min_pitch_deg * kDeg - d->half_diagonal_rad, hi = o.max_pitch_deg * kDeg + d->half_diagonal_rad;
-  d->min_uz = lo <= -std::numbers::pi / 2 ? -1.0f : static_cast<float>(std::sin(lo));
-  d->max_uz = hi >= std::numbers::pi / 2 ? 1.0f : static_cast<float>(std::sin(hi));
+  d->search_band = elevation_band(o.min_pitch_deg, o.max_pitch_deg, frustum_half_diagonal_rad(limits.frustum));
 
   OrientationSearchSettings search;
-  search.frustum = d->rules.frustum;
+  search.frustum = limits.frustum;
   search.min_pitch_deg = o.min_pitch_deg;
   search.max_pitch_deg = o.max_pitch_deg;
   search.resolution_deg = o.orientation_resolution_deg;
@@ -592,11 +586,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
       r.rotation[3 + a] = rot.down[a];
       r.rotation[6 + a] = rot.forward[a];
     }
-    if (q.search_orientation) {
-      cands[i].use_frustum = 0;
-      cands[i].min_uz = d.min_uz;
-      cands[i].max_uz = d.max_uz;
-    }
+    if (q.search_orientation) cands[i].region = d.search_band;
   }
   VisibilityRules rules = d.rules_now();
   if (any_moving) {
@@ -835,9 +825,7 @@ nlohmann::json CudaBackend::microbenchmark(const nlohmann::json& request) {
     if (!views_[v].active) continue;
     frusta.push_back(d.frustum_candidate(views_[v].pose, static_cast<std::uint32_t>(v), false));
     DeviceCandidate r = frusta.back();
-    r.use_frustum = 0;
-    r.min_uz = d.min_uz;
-    r.max_uz = d.max_uz;
+    r.region = d.search_band;
     reach.push_back(r);
   }
   nlohmann::json out;

@@ -173,7 +173,9 @@ __global__ void mark_opened_kernel(const RayGainQuery* __restrict__ q, const flo
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const std::uint32_t s = q[i].sample;
-  if (h[s] >= h_max && h_after_change(h[s], -1.0f * delta_h[i], count[s] - 1) < h_max) opened[s] = 1;
+  if (!sample_is_open(h[s], h_max) && sample_is_open(state_without_view(h[s], count[s], delta_h[i]).h, h_max)) {
+    opened[s] = 1;
+  }
 }
 
 __global__ void scatter_values_kernel(const std::uint32_t* __restrict__ dirty, std::uint32_t n,
@@ -249,14 +251,11 @@ __global__ void group_gains_kernel(const RayGainQuery* __restrict__ q, const std
   const std::uint32_t slot = append_by_key(i < n ? candidate[i] - first : kNoKey, cursor);
   if (i >= n) return;
   const std::uint32_t s = q[i].sample, k = candidate[i];
-  unsigned c = count[s];
-  float hs = h[s];
+  SampleState state{h[s], count[s]};
   if (removal.index && removal.index[i] != kCandidateViewId) {  // the state without the moving view
-    --c;
-    hs = h_after_change(hs, -1.0f * removal.delta_h[removal.index[i]], c);  // as deactivation does
+    state = state_without_view(state.h, state.count, removal.delta_h[removal.index[i]]);
   }
-  // As the cpu backend: the cost before minus the cost with the candidate's ray added.
-  const float g = sample_cost(hs, c, params) - sample_cost(hs + delta_h[i], c + 1, params);
+  const float g = addition_gain(state.h, state.count, delta_h[i], params);
   const float4 p = __ldg(reinterpret_cast<const float4*>(samples.position) + s);
   const DeviceCandidate& cand = candidates[k];
   const float inv = 1.0f / q[i].ray.distance_m;
@@ -296,9 +295,7 @@ __global__ void removal_delta_kernel(const RayGainQuery* __restrict__ q, const f
   long long v = 0;
   if (i < n) {
     const std::uint32_t s = q[i].sample;
-    const unsigned c = count[s];
-    const float after = fmaxf(0.0f, h[s] - delta_h[i]);
-    v = to_fixed(double(sample_cost(after, c - 1, params)) - double(sample_cost(h[s], c, params)));
+    v = to_fixed(removal_change(h[s], count[s], delta_h[i], params));
   }
   block_add(v, sum);
 }

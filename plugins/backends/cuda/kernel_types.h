@@ -7,14 +7,13 @@
 #include "reconplan/engine/frustum.h"
 #include "reconplan/engine/objective.h"
 #include "reconplan/engine/observation.h"
+#include "reconplan/engine/visibility_rule.h"
 
 namespace reconplan::cuda {
 
-/// The per-sample visibility rules, as the cpu backend applies them (cpu_backend.cpp).
+/// What the visibility kernels need of the per-sample rule (engine/visibility_rule.h).
 struct VisibilityRules {
-  float max_distance_m = 50.0f;      ///< d_max: samples farther away are not visible
-  float cos_max_angle = 0.0872f;     ///< cos(max_observation_angle): a sample faces a camera above it
-  FrustumShape frustum;              ///< reduced by fov_margin_deg
+  VisibilityLimits limits;           ///< d_max, the facing angle, the frustum reduced by fov_margin_deg
   float ray_epsilon_m = 0.02f;       ///< occlusion segments camera → sample stop this short of it
   const float* h = nullptr;          ///< per-sample h (internal order), for `only_open` candidates
   float h_max = 3.0f;
@@ -34,14 +33,12 @@ constexpr std::uint32_t kCandidateViewId = 0xffffffffu;
 /// directions that some frustum within the gimbal's pitch range can contain.
 struct DeviceCandidate {
   float position[3];
-  std::uint32_t use_frustum;   ///< 1: `rotation`'s frustum; 0: the elevation band [min_uz, max_uz]
   std::uint32_t view_id;       ///< written into the observation rays (kCandidateViewId for candidates)
   std::uint32_t only_open;     ///< 1: skip samples with h >= h_max (their gain is 0 whatever happens)
   std::uint32_t moving_view = kCandidateViewId;  ///< the active view the candidate replaces (kCandidateViewId: none):
                                ///< its samples stay (without it they may be open), and each visible
                                ///< sample's ray of that view is reported for the removal terms
-  float min_uz, max_uz;        ///< band of z of the unit direction camera → sample
-  CameraRotation rotation;
+  ViewRegion region;            ///< a frustum, or the orientation search's elevation band
 };
 
 /// A (candidate, cluster) pair that passed the box culling; processed by one warp.

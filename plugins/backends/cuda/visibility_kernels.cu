@@ -23,11 +23,11 @@ __device__ bool cluster_may_be_visible(const float4 lo, const float4 hi, const D
   const float dy = fmaxf(fmaxf(lo.y - c.position[1], c.position[1] - hi.y), 0.0f);
   const float dz = fmaxf(fmaxf(lo.z - c.position[2], c.position[2] - hi.z), 0.0f);
   // A little slack: the per-sample test decides, the box test must never drop a visible sample.
-  const float reach = rules.max_distance_m * 1.0001f + 1e-4f;
+  const float reach = rules.limits.max_distance_m * 1.0001f + 1e-4f;
   if (dx * dx + dy * dy + dz * dz > reach * reach) return false;
-  if (!c.use_frustum) return true;
-  const CameraRotation& R = c.rotation;
-  const float tw = rules.frustum.tan_half_width * 1.0001f, th = rules.frustum.tan_half_height * 1.0001f;
+  if (!c.region.use_frustum) return true;
+  const CameraRotation& R = c.region.rotation;
+  const float tw = rules.limits.frustum.tan_half_width * 1.0001f, th = rules.limits.frustum.tan_half_height * 1.0001f;
   // Side planes in camera coordinates (±1, 0, −tw), (0, ±1, −th), turned into world normals with
   // the transpose of the rotation. (The image plane is not used: the side planes already bound
   // the frustum's cone.)

@@ -81,30 +81,21 @@ std::vector<ViewPose> nadir_grid(float altitude, float spacing, float size) {
 DeviceCandidate to_candidate(const ViewPose& pose, bool use_frustum, std::uint32_t id) {
   DeviceCandidate c{};
   for (int a = 0; a < 3; ++a) c.position[a] = static_cast<float>(pose.position[a]);
-  c.use_frustum = use_frustum ? 1u : 0u;
   c.view_id = id;
   c.only_open = 0;
-  c.min_uz = -1.0f;  // the orientation-search band of the default gimbal range [-90, 0] plus the FOV
-  c.max_uz = 0.45f;
-  c.rotation = camera_rotation(pose);
+  c.region = frustum_region(pose);
+  if (!use_frustum) {  // the orientation-search band of the default gimbal range [-90, 0] plus the FOV
+    c.region.use_frustum = 0;
+    c.region.min_uz = -1.0f;
+    c.region.max_uz = 0.45f;
+  }
   return c;
 }
 
-// The same float geometric tests as visibility_rules.cuh (and the cpu backend), on the host.
+// The shared visibility rule (engine/visibility_rule.h), on the host.
 bool passes_filter(const Vec3f& p, const Vec3f& n, const DeviceCandidate& c, const VisibilityRules& r, float& d) {
-  const float vx = p.x() - c.position[0], vy = p.y() - c.position[1], vz = p.z() - c.position[2];
-  const float d2 = vx * vx + vy * vy + vz * vz;
-  if (d2 > r.max_distance_m * r.max_distance_m || d2 <= 0.0f) return false;
-  d = std::sqrt(d2);
-  if (-(n.x() * vx + n.y() * vy + n.z() * vz) <= r.cos_max_angle * d) return false;
-  if (c.use_frustum) {
-    float x, y, z;
-    c.rotation.apply(vx, vy, vz, &x, &y, &z);
-    if (!in_frustum(x, y, z, r.frustum)) return false;
-  } else if (vz < c.min_uz * d || vz > c.max_uz * d) {
-    return false;
-  }
-  return true;
+  return passes_visibility_tests(p.x() - c.position[0], p.y() - c.position[1], p.z() - c.position[2], n.x(), n.y(),
+                                 n.z(), r.limits, c.region, d);
 }
 
 // Brute force: does the segment a → b cross any triangle? Also reports how close the nearest
@@ -135,7 +126,7 @@ int check_correctness() {
   DeviceScene scene(mesh, samples);
   Camera camera;
   VisibilityRules rules;
-  rules.frustum = frustum_shape(camera, 1.0);
+  rules.limits.frustum = frustum_shape(camera, 1.0);
   std::vector<ViewPose> views;
   for (int k = 0; k < 4; ++k) {
     ViewPose p;
@@ -204,7 +195,7 @@ void benchmark(std::size_t target, int reps) {
               scene.build_figures().bvh_build_s, std::chrono::duration<double>(t2 - t1).count());
   Camera camera;
   VisibilityRules rules;
-  rules.frustum = frustum_shape(camera, 1.0);
+  rules.limits.frustum = frustum_shape(camera, 1.0);
   const std::vector<ViewPose> views = nadir_grid(30.0f, 5.0f, 110.0f);
   SyncProfile profile;
   VisibilityPass pass(scene, 1u << 24, profile);
