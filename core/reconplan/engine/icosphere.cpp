@@ -67,17 +67,22 @@ Icosphere::Icosphere(int subdivisions) : subdivisions_(subdivisions) {
     }
     faces.swap(next);
   }
-  neighbours_.assign(vertices_.size(), {});
+  std::vector<std::vector<std::uint32_t>> adjacent(vertices_.size());
   for (const auto& f : faces) {
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t a = f[e], b = f[(e + 1) % 3];
-      auto& na = neighbours_[a];
+      auto& na = adjacent[a];
       if (std::find(na.begin(), na.end(), b) == na.end()) na.push_back(b);
-      auto& nb = neighbours_[b];
+      auto& nb = adjacent[b];
       if (std::find(nb.begin(), nb.end(), a) == nb.end()) nb.push_back(a);
     }
   }
-  for (auto& n : neighbours_) std::sort(n.begin(), n.end());
+  neighbour_offset_.push_back(0);
+  for (auto& n : adjacent) {
+    std::sort(n.begin(), n.end());
+    neighbours_.insert(neighbours_.end(), n.begin(), n.end());
+    neighbour_offset_.push_back(static_cast<std::uint32_t>(neighbours_.size()));
+  }
 
   // Bin radius: the farthest point of a Voronoi cell is a circumcentre of a triangle.
   for (const auto& f : faces) {
@@ -139,7 +144,7 @@ std::uint32_t Icosphere::nearest(float x, float y, float z) const {
   float best = vertices_[v].x() * x + vertices_[v].y() * y + vertices_[v].z() * z;
   for (;;) {
     std::uint32_t next = v;
-    for (std::uint32_t n : neighbours_[v]) {
+    for (std::uint32_t n : neighbours(v)) {
       const float dot = vertices_[n].x() * x + vertices_[n].y() * y + vertices_[n].z() * z;
       if (dot > best) best = dot, next = n;
     }

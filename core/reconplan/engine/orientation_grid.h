@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "reconplan/engine/host_device.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -16,18 +17,18 @@ struct OrientationGrid {
   double pitch_step_deg = 0.0;
   double min_pitch_deg = -90.0;
 
-  double yaw_deg(int i) const { return yaw_step_deg * (((i % num_yaw) + num_yaw) % num_yaw); }
-  double pitch_deg(int j) const { return min_pitch_deg + pitch_step_deg * j; }
+  // Host and device (the cuda backend's search kernel walks the same grid).
+  RECONPLAN_HD int wrap_yaw(int i) const { return ((i % num_yaw) + num_yaw) % num_yaw; }
+  RECONPLAN_HD double yaw_deg(int i) const { return yaw_step_deg * wrap_yaw(i); }
+  RECONPLAN_HD double pitch_deg(int j) const { return min_pitch_deg + pitch_step_deg * j; }
   /// Grid index of the nearest yaw (wrapped) and pitch (clamped).
-  int nearest_yaw(double yaw_deg) const {
-    return ((static_cast<int>(std::lround(yaw_deg / yaw_step_deg)) % num_yaw) + num_yaw) % num_yaw;
-  }
-  int nearest_pitch(double pitch_deg) const {
+  RECONPLAN_HD int nearest_yaw(double yaw_deg) const { return wrap_yaw(static_cast<int>(lround(yaw_deg / yaw_step_deg))); }
+  RECONPLAN_HD int nearest_pitch(double pitch_deg) const {
     if (num_pitch == 1) return 0;
-    const long j = std::lround((pitch_deg - min_pitch_deg) / pitch_step_deg);
+    const long j = lround((pitch_deg - min_pitch_deg) / pitch_step_deg);
     return static_cast<int>(j < 0 ? 0 : (j >= num_pitch ? num_pitch - 1 : j));
   }
-  std::size_t size() const { return static_cast<std::size_t>(num_yaw) * num_pitch; }
+  RECONPLAN_HD std::size_t size() const { return static_cast<std::size_t>(num_yaw) * num_pitch; }
 };
 
 /// Throws ConfigError naming the engine option at fault for an empty range or a bad resolution.

@@ -24,11 +24,7 @@ Vec3d forward_of(double yaw_deg, double pitch_deg) {
 float frustum_gain(const CameraRotation& r, FrustumShape f, const float* x, const float* y, const float* z,
                    const float* g, std::size_t n) {
   float sum = 0.0f;
-  for (std::size_t i = 0; i < n; ++i) {
-    float cx, cy, cz;
-    r.apply(x[i], y[i], z[i], &cx, &cy, &cz);
-    sum += in_frustum(cx, cy, cz, f) ? g[i] : 0.0f;
-  }
+  for (std::size_t i = 0; i < n; ++i) sum += direction_in_view(r, x[i], y[i], z[i], f) ? g[i] : 0.0f;
   return sum;
 }
 
@@ -52,16 +48,14 @@ OrientationSearch::OrientationSearch(const OrientationSearchSettings& settings)
     const double pitch = std::asin(std::clamp(d.z(), -1.0, 1.0)) / kDeg;
     if (pitch < settings.min_pitch_deg - tolerance_deg || pitch > settings.max_pitch_deg + tolerance_deg) continue;
     const ViewPose pose = look_along(Vec3d::Zero(), d, 0.0);
-    Centre c{v, wrap_yaw_deg(pose.yaw_deg), std::clamp(pose.pitch_deg, settings.min_pitch_deg, settings.max_pitch_deg)};
     ViewPose kernel_pose;
-    kernel_pose.yaw_deg = c.yaw_deg;
-    kernel_pose.pitch_deg = c.pitch_deg;
+    kernel_pose.yaw_deg = wrap_yaw_deg(pose.yaw_deg);
+    kernel_pose.pitch_deg = std::clamp(pose.pitch_deg, settings.min_pitch_deg, settings.max_pitch_deg);
+    const Centre c{v, kernel_pose.yaw_deg, kernel_pose.pitch_deg, kernel_pose.forward()};
     const CameraRotation rot = camera_rotation(kernel_pose);
     for (std::uint32_t b = 0; b < sphere_.size(); ++b) {
       const Vec3f& u = sphere_.vertices()[b];
-      float cx, cy, cz;
-      rot.apply(u.x(), u.y(), u.z(), &cx, &cy, &cz);
-      if (in_frustum(cx, cy, cz, settings.frustum)) kernel_bins_.push_back(b);
+      if (direction_in_view(rot, u.x(), u.y(), u.z(), settings.frustum)) kernel_bins_.push_back(b);
     }
     centre_of_vertex_[v] = static_cast<std::int32_t>(centres_.size());
     centres_.push_back(c);
@@ -80,9 +74,7 @@ OrientationChoice OrientationSearch::evaluate(double yaw_deg, double pitch_deg, 
   double sum = 0.0;
   std::uint32_t count = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    float cx, cy, cz;
-    rot.apply(s.x[i], s.y[i], s.z[i], &cx, &cy, &cz);
-    if (in_frustum(cx, cy, cz, settings_.frustum)) {
+    if (direction_in_view(rot, s.x[i], s.y[i], s.z[i], settings_.frustum)) {
       sum += s.gain[i];
       ++count;
     }
@@ -115,10 +107,7 @@ OrientationChoice OrientationSearch::search(const GainDirections& s) const {
   for (std::uint32_t c : order) {
     if (static_cast<int>(peaks.size()) >= settings_.num_peaks) break;
     bool near_taken = false;
-    for (std::uint32_t p : peaks) {
-      const auto& nb = sphere_.neighbours(centres_[p].vertex);
-      near_taken |= std::find(nb.begin(), nb.end(), centres_[c].vertex) != nb.end();
-    }
+    for (std::uint32_t p : peaks) near_taken |= icosphere_adjacent(sphere_.view(), centres_[p].vertex, centres_[c].vertex);
     if (!near_taken) peaks.push_back(c);
   }
 
@@ -133,16 +122,8 @@ OrientationChoice OrientationSearch::search(const GainDirections& s) const {
     for (int dj = -steps; dj <= steps; dj += stride) {
       const int j = pitch0 + dj;
       if (j < 0 || j >= grid_.num_pitch) continue;
-      // Near the poles a yaw step moves the axis little, so the yaw window widens (at most a
-      // half turn each way, the rectangle's symmetry at the pole).
-      const double c = std::cos(grid_.pitch_deg(j) * kDeg);
-      const int yaw_steps = std::min<int>(grid_.num_yaw / 2,
-                                          static_cast<int>(std::ceil(steps / std::max(c, 1e-3))));
-      const int yaw_count = std::min(2 * yaw_steps + 1, grid_.num_yaw);
-      for (int di = 0; di < yaw_count; di += stride) {
-        const int i = ((yaw0 - yaw_steps + di) % grid_.num_yaw + grid_.num_yaw) % grid_.num_yaw;
-        out.push_back({i, j});
-      }
+      const YawSpan span = refinement_yaw_span(grid_.num_yaw, yaw0, steps, std::cos(grid_.pitch_deg(j) * kDeg));
+      for (int di = 0; di < span.count; di += stride) out.push_back({grid_.wrap_yaw(span.first + di), j});
     }
   };
 
@@ -153,7 +134,7 @@ OrientationChoice OrientationSearch::search(const GainDirections& s) const {
       const Vec3d f = forward_of(grid_.yaw_deg(o.yaw_index), grid_.pitch_deg(o.pitch_index));
       max_axis_angle = std::max(max_axis_angle, std::acos(std::clamp(f.dot(axis), -1.0, 1.0)));
     }
-    const double cos_limit = std::cos(std::min(std::numbers::pi, max_axis_angle + half_diagonal + 1e-3));
+    const double cos_limit = refinement_cos_limit(max_axis_angle, half_diagonal);
     sx.clear(), sy.clear(), sz.clear(), sg.clear();
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (s.x[i] * axis.x() + s.y[i] * axis.y() + s.z[i] * axis.z() >= cos_limit) {
@@ -178,7 +159,7 @@ OrientationChoice OrientationSearch::search(const GainDirections& s) const {
     const Centre& c = centres_[p];
     std::vector<GridOrientation> candidates;
     window(grid_.nearest_yaw(c.yaw_deg), grid_.nearest_pitch(c.pitch_deg), steps, steps > 1 ? 2 : 1, candidates);
-    rank(candidates, forward_of(c.yaw_deg, c.pitch_deg));
+    rank(candidates, c.axis);
   }
   if (steps > 1) {  // full resolution around the best coarse orientation
     std::vector<GridOrientation> candidates;

@@ -18,6 +18,7 @@
 #include "reconplan/engine/frustum.h"
 #include "reconplan/engine/icosphere.h"
 #include "reconplan/engine/orientation_grid.h"
+#include "reconplan/engine/orientation_rules.h"
 
 namespace reconplan {
 
@@ -57,11 +58,18 @@ class OrientationSearch {
   const Icosphere& icosphere() const { return sphere_; }
   const OrientationSearchSettings& settings() const { return settings_; }
 
- private:
+  /// A histogram convolution centre: an icosphere vertex within a bin radius of the pitch range.
   struct Centre {
     std::uint32_t vertex;
     double yaw_deg, pitch_deg;    ///< the kernel's orientation (pitch clamped to the range)
+    Vec3d axis;                   ///< its optical axis
   };
+  const std::vector<Centre>& centres() const { return centres_; }
+  /// Centre c's kernel (the bins whose centres its frustum holds): kernel_bins()[kernel_offsets()[c], kernel_offsets()[c + 1]).
+  const std::vector<std::uint32_t>& kernel_offsets() const { return kernel_offset_; }
+  const std::vector<std::uint32_t>& kernel_bins() const { return kernel_bins_; }
+
+ private:
   OrientationSearchSettings settings_;
   OrientationGrid grid_;
   Icosphere sphere_;

@@ -580,12 +580,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     r.search = q.search_orientation ? 1u : 0u;
     r.yaw_deg = static_cast<float>(q.yaw_deg);
     r.pitch_deg = static_cast<float>(q.pitch_deg);
-    const CameraRotation rot = camera_rotation(pose);
-    for (int a = 0; a < 3; ++a) {
-      r.rotation[a] = rot.right[a];
-      r.rotation[3 + a] = rot.down[a];
-      r.rotation[6 + a] = rot.forward[a];
-    }
+    r.rotation = camera_rotation(pose);
     if (q.search_orientation) cands[i].region = d.search_band;
   }
   VisibilityRules rules = d.rules_now();

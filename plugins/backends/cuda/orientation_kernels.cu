@@ -1,5 +1,6 @@
 // One thread block per candidate runs engine/orientation_search.cpp's search (see that file for
-// the steps); every sum is 64-bit fixed point, so the result does not depend on sample order.
+// the steps) with its rules (engine/orientation_rules.h); every sum is 64-bit fixed point, so the
+// result does not depend on sample order.
 #include <climits>
 
 #include "cuda_check.h"
@@ -12,53 +13,26 @@ constexpr int kThreads = 512;  // one block per candidate: few candidates per ca
 constexpr int kBatch = 8;         // grid orientations ranked per pass over the samples (16 spills: 2.8x slower on the H100)
 constexpr int kMaxPeaks = 8;
 constexpr unsigned kFullMask = 0xffffffffu;
-constexpr double kPi = 3.14159265358979323846;
 
 using Tables = OrientationTablesView;
 
 __device__ __forceinline__ long long to_fixed(float v) { return __double2ll_rn(double(v) * kFixedPointScale); }
 
-struct Rotation {
-  float r[9];  // rows right, down, forward (as CameraRotation)
-};
-
-__device__ __forceinline__ Rotation grid_rotation(const Tables& T, int i, int j) {
-  Rotation out;
-  const float* g = T.grid_rotation + 9 * (static_cast<std::size_t>(j) * T.num_yaw + i);
+/// camera_rotation of grid orientation (i, j), stored as 9 floats (rows right, down, forward).
+__device__ __forceinline__ CameraRotation grid_rotation(const Tables& T, int i, int j) {
+  CameraRotation out;
+  const float* g = T.grid_rotation + 9 * (static_cast<std::size_t>(j) * T.grid.num_yaw + i);
 #pragma unroll
-  for (int k = 0; k < 9; ++k) out.r[k] = __ldg(g + k);
+  for (int k = 0; k < 3; ++k) {
+    out.right[k] = __ldg(g + k);
+    out.down[k] = __ldg(g + 3 + k);
+    out.forward[k] = __ldg(g + 6 + k);
+  }
   return out;
 }
 
-__device__ __forceinline__ bool inside(const float* r, const float4 s, FrustumShape f) {
-  const float x = r[0] * s.x + r[1] * s.y + r[2] * s.z;
-  const float y = r[3] * s.x + r[4] * s.y + r[5] * s.z;
-  const float z = r[6] * s.x + r[7] * s.y + r[8] * s.z;
-  return in_frustum(x, y, z, f);
-}
-
-__device__ std::uint32_t nearest_bin(const Tables& T, float x, float y, float z) {
-  const float inv = 1.0f / sqrtf(x * x + y * y + z * z);
-  int iz = static_cast<int>((z * inv + 1.0f) * 0.5f * T.table_z);
-  iz = min(max(iz, 0), T.table_z - 1);
-  const float a = atan2f(y, x);
-  int ia = static_cast<int>((a + 3.14159265f) / (2.0f * 3.14159265f) * T.table_az);
-  ia = min(max(ia, 0), T.table_az - 1);
-  std::uint32_t v = __ldg(T.start_table + iz * T.table_az + ia);
-  const float4* V = reinterpret_cast<const float4*>(T.vertices);
-  float4 p = __ldg(V + v);
-  float best = p.x * x + p.y * y + p.z * z;
-  for (;;) {
-    std::uint32_t next = v;
-    for (std::uint32_t k = __ldg(T.neighbour_offset + v), e = __ldg(T.neighbour_offset + v + 1); k < e; ++k) {
-      const std::uint32_t nb = __ldg(T.neighbours + k);
-      p = __ldg(V + nb);
-      const float dot = p.x * x + p.y * y + p.z * z;
-      if (dot > best) best = dot, next = nb;
-    }
-    if (next == v) return v;
-    v = next;
-  }
+__device__ __forceinline__ bool inside(const CameraRotation& r, const float4 s, FrustumShape f) {
+  return direction_in_view(r, s.x, s.y, s.z, f);
 }
 
 /// Block-wide sums of `n` values per thread (n <= kBatch); results in out[0..n) for all threads.
@@ -81,7 +55,7 @@ __device__ void block_sums(long long* acc, int n, long long* out) {
   __syncthreads();
 }
 
-__device__ void exact_sum(const float* rot, const float4* S, std::uint32_t n, FrustumShape f, long long& gain,
+__device__ void exact_sum(const CameraRotation& rot, const float4* S, std::uint32_t n, FrustumShape f, long long& gain,
                           std::uint32_t& count) {
   __shared__ unsigned long long total[2];
   if (threadIdx.x == 0) total[0] = total[1] = 0;
@@ -106,15 +80,6 @@ __device__ void exact_sum(const float* rot, const float4* S, std::uint32_t n, Fr
   __syncthreads();
 }
 
-__device__ __forceinline__ int nearest_yaw(const Tables& T, double yaw) {
-  return ((static_cast<int>(lround(yaw / T.yaw_step_deg)) % T.num_yaw) + T.num_yaw) % T.num_yaw;
-}
-__device__ __forceinline__ int nearest_pitch(const Tables& T, double pitch) {
-  if (T.num_pitch == 1) return 0;
-  const long j = lround((pitch - T.min_pitch_deg) / T.pitch_step_deg);
-  return static_cast<int>(j < 0 ? 0 : (j >= T.num_pitch ? T.num_pitch - 1 : j));
-}
-
 struct SearchState {
   long long best_gain;
   int best_i, best_j;
@@ -126,12 +91,10 @@ __device__ int make_window(const Tables& T, int yaw0, int pitch0, int steps, int
   int n = 0;
   for (int dj = -steps; dj <= steps; dj += stride) {
     const int j = pitch0 + dj;
-    if (j < 0 || j >= T.num_pitch) continue;
-    const double c = T.pitch_cos[j];
-    const int yaw_steps = min(T.num_yaw / 2, static_cast<int>(ceil(steps / fmax(c, 1e-3))));
-    const int yaw_count = min(2 * yaw_steps + 1, T.num_yaw);
-    for (int di = 0; di < yaw_count && n < capacity; di += stride) {
-      const int i = ((yaw0 - yaw_steps + di) % T.num_yaw + T.num_yaw) % T.num_yaw;
+    if (j < 0 || j >= T.grid.num_pitch) continue;
+    const YawSpan span = refinement_yaw_span(T.grid.num_yaw, yaw0, steps, T.pitch_cos[j]);
+    for (int di = 0; di < span.count && n < capacity; di += stride) {
+      const int i = T.grid.wrap_yaw(span.first + di);
       list[n++] = static_cast<std::uint32_t>(i) | (static_cast<std::uint32_t>(j) << 16);
     }
   }
@@ -143,7 +106,7 @@ __device__ void rank(const Tables& T, const std::uint32_t* list, int list_size, 
                      const float4* S, std::uint32_t n, float4* W, std::uint32_t* visited, SearchState& st) {
   __shared__ double max_angle;
   __shared__ std::uint32_t subset_size;
-  __shared__ Rotation batch_rot[kBatch];
+  __shared__ CameraRotation batch_rot[kBatch];
   __shared__ std::uint32_t batch_code[kBatch];
   __shared__ int batch_size, cursor;
   __shared__ long long sums[kBatch];
@@ -152,7 +115,7 @@ __device__ void rank(const Tables& T, const std::uint32_t* list, int list_size, 
   // The largest angle between a window orientation's axis and the peak axis (as the cpu does).
   double local = 0.0;
   for (int k = threadIdx.x; k < list_size; k += blockDim.x) {
-    const double* f = T.grid_forward + 3 * ((list[k] >> 16) * static_cast<std::size_t>(T.num_yaw) + (list[k] & 0xffff));
+    const double* f = T.grid_forward + 3 * ((list[k] >> 16) * static_cast<std::size_t>(T.grid.num_yaw) + (list[k] & 0xffff));
     const double d = fmin(fmax(f[0] * axis[0] + f[1] * axis[1] + f[2] * axis[2], -1.0), 1.0);
     local = fmax(local, acos(d));
   }
@@ -162,7 +125,7 @@ __device__ void rank(const Tables& T, const std::uint32_t* list, int list_size, 
     atomicMax(reinterpret_cast<unsigned long long*>(&max_angle), static_cast<unsigned long long>(__double_as_longlong(local)));
   }
   __syncthreads();
-  const double cos_limit = cos(fmin(kPi, max_angle + T.half_diagonal_rad + 1e-3));
+  const double cos_limit = refinement_cos_limit(max_angle, T.half_diagonal_rad);
   for (std::uint32_t i = threadIdx.x; i < n; i += blockDim.x) {
     const float4 s = S[i];
     if (s.x * axis[0] + s.y * axis[1] + s.z * axis[2] >= cos_limit) W[atomicAdd(&subset_size, 1u)] = s;
@@ -175,7 +138,7 @@ __device__ void rank(const Tables& T, const std::uint32_t* list, int list_size, 
       while (cursor < list_size && b < kBatch) {
         const std::uint32_t code = list[cursor++];
         const int i = code & 0xffff, j = code >> 16;
-        const std::uint32_t cell = static_cast<std::uint32_t>(j) * T.num_yaw + i;
+        const std::uint32_t cell = static_cast<std::uint32_t>(j) * T.grid.num_yaw + i;
         if (visited[cell >> 5] & (1u << (cell & 31))) continue;
         visited[cell >> 5] |= 1u << (cell & 31);
         batch_code[b] = code;
@@ -195,7 +158,7 @@ __device__ void rank(const Tables& T, const std::uint32_t* list, int list_size, 
       const long long g = to_fixed(s.w);
 #pragma unroll
       for (int k = 0; k < kBatch; ++k) {
-        if (k < b && inside(batch_rot[k].r, s, T.frustum)) acc[k] += g;
+        if (k < b && inside(batch_rot[k], s, T.frustum)) acc[k] += g;
       }
     }
     block_sums(acc, b, sums);
@@ -226,8 +189,8 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
     return;
   }
   if (n == 0 || T.num_centres == 0) {
-    const Rotation r = grid_rotation(T, 0, 0);  // yaw 0, the first pitch of the grid
-    exact_sum(r.r, S, n, T.frustum, out.gain_fixed, out.count);
+    const CameraRotation r = grid_rotation(T, 0, 0);  // yaw 0, the first pitch of the grid
+    exact_sum(r, S, n, T.frustum, out.gain_fixed, out.count);
     out.yaw_index = 0;
     out.pitch_index = 0;
     if (threadIdx.x == 0) results[k] = out;
@@ -236,7 +199,7 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
   long long* hist = reinterpret_cast<long long*>(smem);
   long long* conv = hist + T.num_bins;
   std::uint32_t* visited = reinterpret_cast<std::uint32_t*>(conv + T.num_centres);
-  const int visited_words = (T.num_yaw * T.num_pitch + 31) / 32;
+  const int visited_words = (T.grid.num_yaw * T.grid.num_pitch + 31) / 32;
   std::uint32_t* list = visited + visited_words;
 
   // 1. Histogram.
@@ -245,7 +208,7 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
   __syncthreads();
   for (std::uint32_t i = threadIdx.x; i < n; i += blockDim.x) {
     const float4 s = S[i];
-    atomicAdd(reinterpret_cast<unsigned long long*>(hist + nearest_bin(T, s.x, s.y, s.z)),
+    atomicAdd(reinterpret_cast<unsigned long long*>(hist + icosphere_bin(T.sphere, s.x, s.y, s.z)),
               static_cast<unsigned long long>(to_fixed(s.w)));
   }
   __syncthreads();
@@ -273,10 +236,7 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
       bool eligible = true;
       const std::uint32_t vc = __ldg(T.centre_vertex + c);
       for (int p = 0; p < num_peaks && eligible; ++p) {
-        if (peaks[p] == c) eligible = false;
-        const std::uint32_t vp = __ldg(T.centre_vertex + peaks[p]);
-        for (std::uint32_t q = __ldg(T.neighbour_offset + vp), e = __ldg(T.neighbour_offset + vp + 1); q < e; ++q)
-          if (__ldg(T.neighbours + q) == vc) eligible = false;
+        if (peaks[p] == c || icosphere_adjacent(T.sphere, __ldg(T.centre_vertex + peaks[p]), vc)) eligible = false;
       }
       if (eligible && (conv[c] > best_v || (conv[c] == best_v && static_cast<int>(c) < best_c)))
         best_v = conv[c], best_c = static_cast<int>(c);
@@ -308,7 +268,7 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
     if (threadIdx.x == 0) {
       const std::uint32_t c = peaks[p];
       const double yaw = T.centre_yaw_deg[c], pitch = T.centre_pitch_deg[c];
-      list_size = make_window(T, nearest_yaw(T, yaw), nearest_pitch(T, pitch), steps, steps > 1 ? 2 : 1, list,
+      list_size = make_window(T, T.grid.nearest_yaw(yaw), T.grid.nearest_pitch(pitch), steps, steps > 1 ? 2 : 1, list,
                               list_capacity);
       for (int a = 0; a < 3; ++a) axis[a] = T.centre_axis[3 * c + a];
     }
@@ -319,7 +279,7 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
   if (steps > 1) {
     if (threadIdx.x == 0) {
       list_size = make_window(T, st.best_i, st.best_j, 1, 1, list, list_capacity);
-      const double* f = T.grid_forward + 3 * (static_cast<std::size_t>(st.best_j) * T.num_yaw + st.best_i);
+      const double* f = T.grid_forward + 3 * (static_cast<std::size_t>(st.best_j) * T.grid.num_yaw + st.best_i);
       for (int a = 0; a < 3; ++a) axis[a] = f[a];
     }
     __syncthreads();
@@ -327,19 +287,19 @@ __global__ void __launch_bounds__(kThreads) orientation_search_kernel(Tables T, 
     rank(T, list, list_size, a, S, n, W, visited, st);
   }
   __syncthreads();
-  const Rotation r = grid_rotation(T, st.best_i, st.best_j);
-  exact_sum(r.r, S, n, T.frustum, out.gain_fixed, out.count);
+  const CameraRotation r = grid_rotation(T, st.best_i, st.best_j);
+  exact_sum(r, S, n, T.frustum, out.gain_fixed, out.count);
   out.yaw_index = st.best_i;
   out.pitch_index = st.best_j;
   if (threadIdx.x == 0) results[k] = out;
 }
 
-int list_capacity_of(const Tables& T) { return (2 * std::max(1, T.refine_steps) + 1) * T.num_yaw; }
+int list_capacity_of(const Tables& T) { return (2 * std::max(1, T.refine_steps) + 1) * T.grid.num_yaw; }
 
 }  // namespace
 
 std::size_t orientation_search_shared_bytes(const OrientationTablesView& t) {
-  const int visited_words = (t.num_yaw * t.num_pitch + 31) / 32;
+  const int visited_words = (t.grid.num_yaw * t.grid.num_pitch + 31) / 32;
   return sizeof(long long) * (t.num_bins + t.num_centres) + sizeof(std::uint32_t) * visited_words +
          sizeof(std::uint32_t) * static_cast<std::size_t>(list_capacity_of(t));
 }

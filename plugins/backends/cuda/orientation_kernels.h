@@ -10,17 +10,15 @@
 #include <cuda_runtime.h>
 
 #include "kernel_types.h"
+#include "reconplan/engine/orientation_grid.h"
+#include "reconplan/engine/orientation_rules.h"
 
 namespace reconplan::cuda {
 
 /// The search's tables on the device (built by DeviceOrientationTables, orientation_tables.h).
 struct OrientationTablesView {
   // icosphere
-  const float* vertices;              ///< 4 floats per vertex
-  const std::uint32_t* neighbour_offset;
-  const std::uint32_t* neighbours;
-  const std::uint32_t* start_table;   ///< nearest vertex of each (z, azimuth) cell centre
-  int table_az, table_z;
+  IcosphereView sphere;               ///< binning cube map and vertex adjacency (Icosphere::view)
   std::uint32_t num_bins;
   // convolution kernels
   const std::uint32_t* centre_vertex;
@@ -37,8 +35,7 @@ struct OrientationTablesView {
   const double* pitch_cos;
   const double* centre_axis;          ///< 3 doubles per centre: forward of its (yaw, pitch)
   // grid and settings
-  int num_yaw, num_pitch;
-  double yaw_step_deg, pitch_step_deg, min_pitch_deg;
+  OrientationGrid grid;
   FrustumShape frustum;
   double half_diagonal_rad;
   int num_peaks, refine_steps;
@@ -51,7 +48,7 @@ std::size_t orientation_search_shared_bytes(const OrientationTablesView& tables)
 struct OrientationRequest {
   std::uint32_t search;
   float yaw_deg, pitch_deg;          ///< used when search = 0
-  float rotation[9];                 ///< camera_rotation of (yaw, pitch) when search = 0
+  CameraRotation rotation;           ///< camera_rotation of (yaw, pitch) when search = 0
 };
 
 struct OrientationResult {

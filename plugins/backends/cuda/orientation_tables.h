@@ -1,6 +1,6 @@
 #pragma once
-// The orientation search's tables on the device, built from an OrientationSearch (its icosphere,
-// grid and settings) exactly as its constructor builds them (orientation_tables.cpp).
+// The orientation search's tables on the device: those of an OrientationSearch (its icosphere,
+// centres, kernels, grid and settings), uploaded (orientation_tables.cpp).
 #include <cstdint>
 
 #include "device_buffer.h"
@@ -15,10 +15,9 @@ class DeviceOrientationTables {
   const OrientationTablesView& view() const { return view_; }
 
  private:
-  DeviceBuffer<float> vertices_, grid_rotation_;
+  DeviceBuffer<float> grid_rotation_;
   DeviceBuffer<double> centre_yaw_, centre_pitch_, grid_forward_, pitch_cos_, centre_axis_;
-  DeviceBuffer<std::uint32_t> neighbour_offset_, neighbours_, start_table_, centre_vertex_, kernel_offset_,
-      kernel_bins_;
+  DeviceBuffer<std::uint32_t> cube_, neighbour_offset_, neighbours_, centre_vertex_, kernel_offset_, kernel_bins_;
   OrientationTablesView view_{};
 };
 
