@@ -1,13 +1,15 @@
 #pragma once
 // A compact CPU bounding volume hierarchy over a triangle mesh for the core's own geometric
-// queries (airspace distances, reconstruction accuracy, segment tests). The backends have their
-// own, faster structures (Embree, CUDA) for the visibility work of the engine.
+// queries (airspace distances, reconstruction accuracy, segment tests), on the tree of
+// geometry/sah_bvh.h. The backends have their own structures for the engine's visibility work
+// (Embree; the cuda backend lays the same SAH tree out for its kernels).
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
 
 #include "reconplan/geometry/mesh.h"
+#include "reconplan/geometry/sah_bvh.h"
 
 namespace reconplan {
 
@@ -39,11 +41,7 @@ class TriangleBvh {
   std::size_t num_triangles() const { return triangles_.size(); }
 
  private:
-  struct Node {
-    Box3f box;
-    std::uint32_t first;   ///< first triangle (leaf) or right child (inner)
-    std::uint32_t count;   ///< triangles in a leaf, 0 for inner nodes (left child = this + 1)
-  };
+  using Node = SahBvhNode;
   std::vector<Vec3f> vertices_;
   std::vector<Vec3i> triangles_;   ///< reordered; original ids in ids_
   std::vector<std::uint32_t> ids_;

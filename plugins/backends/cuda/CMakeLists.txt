@@ -1,10 +1,10 @@
 # Backend plugin `cuda` (design in cuda_backend.h, usage in docs/gpu.md). Without nvcc only the
 # plugin shell builds: it loads, lists its parameters, and setup() explains how to get CUDA.
 reconplan_add_plugin(KIND backend NAME cuda
-  SOURCES cuda_backend.cpp sah_bvh.cpp sample_clusters.cpp
+  SOURCES cuda_backend.cpp bvh_layout.cpp sample_clusters.cpp
   CUDA_SOURCES cuda_check.cpp device_status.cpp device_scene.cpp visibility_pass.cpp orientation_tables.cpp
                visibility_kernels.cu engine_kernels.cu orientation_kernels.cu
-  TESTS tests/sah_bvh_test.cpp tests/cuda_backend_test.cpp)
+  TESTS tests/bvh_layout_test.cpp tests/cuda_backend_test.cpp)
 
 # Eigen is host-only in this plugin: it must not compile its CUDA half-precision support under nvcc.
 target_compile_definitions(reconplan_backend_cuda_obj PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:EIGEN_NO_CUDA>)

@@ -1,5 +1,5 @@
 #pragma once
-// Device traversal of the SAH BVH (sah_bvh.h): any-hit for visibility (shadow) rays and closest
+// Device traversal of the SAH BVH (bvh_layout.h): any-hit for visibility (shadow) rays and closest
 // hit for rendering. Stackful (a per-thread stack in local memory, which the L1 caches), nodes
 // fetched as four 16-byte loads through the read-only path.
 //

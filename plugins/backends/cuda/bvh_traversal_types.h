@@ -1,6 +1,6 @@
 #pragma once
 // The device view of the BVH that host code passes to launchers (no CUDA types needed).
-#include "sah_bvh.h"
+#include "bvh_layout.h"
 
 namespace reconplan::cuda {
 

@@ -35,7 +35,7 @@ DeviceScene::DeviceScene(const TriangleMesh& proxy, const SampleSet& samples) {
     throw InputError("cuda backend: " + std::to_string(samples.size()) + " samples exceed the 2^31 the backend indexes");
   }
   const auto start = std::chrono::steady_clock::now();
-  SahBvh bvh = build_sah_bvh(proxy);
+  const DeviceBvhLayout bvh = layout_device_bvh(proxy);
   figures_.bvh_build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (required_stack_size(bvh) > kTraversalStackSize) {
     throw InputError("cuda backend: the proxy's BVH is " + std::to_string(bvh.depth) +

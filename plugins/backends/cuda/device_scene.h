@@ -7,7 +7,7 @@
 #include "device_buffer.h"
 #include "kernel_types.h"
 #include "bvh_traversal_types.h"
-#include "sah_bvh.h"
+#include "bvh_layout.h"
 #include "sample_clusters.h"
 
 namespace reconplan::cuda {

@@ -1,7 +1,7 @@
 #pragma once
-// A binary BVH of the proxy mesh built on the CPU with the binned surface area heuristic, in the
-// compact layout that the CUDA kernels traverse (bvh_traversal.cuh). Needs no CUDA to build, so
-// that the structure is tested on machines without a device.
+// The proxy's BVH in the compact layout that the CUDA kernels traverse (bvh_traversal.cuh): the
+// core's binned-SAH tree (geometry/sah_bvh.h) laid out on the CPU. Needs no CUDA to build, so that
+// the layout is tested on machines without a device.
 //
 // Layout (as Aila & Laine 2009): every inner node stores the boxes of both children, so one
 // 64-byte fetch decides which children a ray enters. A child index >= 0 is an inner node; a
@@ -34,23 +34,18 @@ struct alignas(16) BvhTriangle {
 };
 static_assert(sizeof(BvhTriangle) == 48, "BVH triangles must stay 48 bytes");
 
-struct SahBvhOptions {
-  int max_leaf_size = 4;     ///< larger nodes are always split
-  int bins = 16;             ///< SAH bins per axis
-  float traversal_cost = 1.0f;   ///< relative to one triangle test
-};
-
-struct SahBvh {
-  std::vector<BvhNode> nodes;          ///< nodes[0] is the root; empty for an empty mesh
+struct DeviceBvhLayout {
+  std::vector<BvhNode> nodes;          ///< nodes[0] is the root, always an inner node; empty for an empty mesh
   std::vector<BvhTriangle> triangles;  ///< in leaf order
   int depth = 0;                       ///< longest root-to-leaf path (inner nodes)
-  double sah_cost = 0.0;               ///< expected cost per ray, in triangle tests
+  double sah_cost = 0.0;               ///< expected cost per ray, in triangle tests (a traversal step costs one)
 };
 
-/// Builds the BVH. Degenerate triangles are kept (the intersection test rejects them).
-SahBvh build_sah_bvh(const TriangleMesh& mesh, const SahBvhOptions& options = {});
+/// Lays out the mesh's SAH tree. A leaf's boxes hold its triangles' vertices as the kernels rebuild
+/// them (v0 + e1, v0 + e2), so that rounding can never cull a triangle.
+DeviceBvhLayout layout_device_bvh(const TriangleMesh& mesh);
 
 /// Largest stack a traversal of this BVH needs (depth + 1): kernels check it against theirs.
-inline int required_stack_size(const SahBvh& bvh) { return bvh.depth + 1; }
+inline int required_stack_size(const DeviceBvhLayout& bvh) { return bvh.depth + 1; }
 
 }  // namespace reconplan::cuda

@@ -1,5 +1,5 @@
-// The cuda backend's CPU-side structures, tested without a GPU: the SAH BVH layout the kernels
-// traverse (every triangle in exactly one leaf, boxes that contain their subtrees, closest hits
+// The cuda backend's CPU-side structures, tested without a GPU: the layout of the core's SAH tree
+// that the kernels traverse (every triangle in exactly one leaf, boxes that contain their subtrees, closest hits
 // equal to brute force when the layout is walked on the host) and the Morton sample clusters.
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "reconplan/geometry/samples.h"
-#include "sah_bvh.h"
+#include "bvh_layout.h"
 #include "sample_clusters.h"
 
 namespace reconplan::cuda {
@@ -44,7 +44,7 @@ Box right_box(const BvhNode& n) {
 }
 
 // Collects the triangles below a child and checks that its box contains all their vertices.
-void collect(const SahBvh& bvh, std::int32_t child, std::int32_t count, const Box& box, std::vector<int>& seen,
+void collect(const DeviceBvhLayout& bvh, std::int32_t child, std::int32_t count, const Box& box, std::vector<int>& seen,
              int depth, int& max_depth) {
   if (child < 0) {
     for (std::int32_t k = 0; k < count; ++k) {
@@ -72,9 +72,9 @@ void collect(const SahBvh& bvh, std::int32_t child, std::int32_t count, const Bo
   collect(bvh, n.right, n.right_count, r, seen, depth + 1, max_depth);
 }
 
-TEST(SahBvh, EveryTriangleInExactlyOneLeafInsideItsBoxes) {
+TEST(DeviceBvhLayout, EveryTriangleInExactlyOneLeafInsideItsBoxes) {
   const TriangleMesh mesh = random_soup(3000, 3);
-  const SahBvh bvh = build_sah_bvh(mesh);
+  const DeviceBvhLayout bvh = layout_device_bvh(mesh);
   ASSERT_FALSE(bvh.nodes.empty());
   ASSERT_EQ(bvh.triangles.size(), mesh.num_triangles());
   std::vector<int> seen(mesh.num_triangles(), 0);
@@ -90,9 +90,9 @@ TEST(SahBvh, EveryTriangleInExactlyOneLeafInsideItsBoxes) {
   EXPECT_LT(bvh.sah_cost, 0.05 * mesh.num_triangles());
 }
 
-TEST(SahBvh, SingleTriangleAndEmptyMesh) {
-  EXPECT_TRUE(build_sah_bvh(TriangleMesh{}).nodes.empty());
-  const SahBvh one = build_sah_bvh(random_soup(1, 1));
+TEST(DeviceBvhLayout, SingleTriangleAndEmptyMesh) {
+  EXPECT_TRUE(layout_device_bvh(TriangleMesh{}).nodes.empty());
+  const DeviceBvhLayout one = layout_device_bvh(random_soup(1, 1));
   ASSERT_EQ(one.nodes.size(), 1u);
   EXPECT_LT(one.nodes[0].left, 0);
   EXPECT_EQ(one.nodes[0].left_count, 1);
@@ -100,7 +100,7 @@ TEST(SahBvh, SingleTriangleAndEmptyMesh) {
 }
 
 // Host walk of the device layout (same encoding as bvh_traversal.cuh), in double.
-double closest_hit(const SahBvh& bvh, const Vec3d& o, const Vec3d& d, std::uint32_t& id) {
+double closest_hit(const DeviceBvhLayout& bvh, const Vec3d& o, const Vec3d& d, std::uint32_t& id) {
   double best = std::numeric_limits<double>::infinity();
   auto test_leaf = [&](std::int32_t child, std::int32_t count) {
     for (std::int32_t k = 0; k < count; ++k) {
@@ -136,9 +136,9 @@ double closest_hit(const SahBvh& bvh, const Vec3d& o, const Vec3d& d, std::uint3
   return best;
 }
 
-TEST(SahBvh, HostWalkOfTheLayoutFindsTheBruteForceClosestHit) {
+TEST(DeviceBvhLayout, HostWalkOfTheLayoutFindsTheBruteForceClosestHit) {
   const TriangleMesh mesh = random_soup(800, 5);
-  const SahBvh bvh = build_sah_bvh(mesh);
+  const DeviceBvhLayout bvh = layout_device_bvh(mesh);
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-25.0, 25.0);
   int hits = 0;
