@@ -5,24 +5,31 @@
 //   - h(s) = Σ_{i<j seeing s} scale · w_i · w_j with w = 1 − d/d_max (pairwise, like Eq. 6);
 //   - O = Σ sample_cost(h, count) (engine/objective.h), ΔO exact by recomputation (for a
 //     candidate with a moving view, against the state without that view).
-// The orientation does not matter in this model; a searched orientation is nadir.
+// The orientation does not matter in this model; a searched orientation is nadir. The view table and
+// the argument checks are BackendBase's, as in every backend.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "reconplan/engine/backend.h"
+#include "reconplan/engine/backend_base.h"
+#include "reconplan/engine/heuristic.h"
 #include "reconplan/geometry/samples.h"
 #include "reconplan/optimize/rng_streams.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan::test {
 
-class AnalyticBackend final : public Backend {
+class AnalyticBackend final : public BackendBase {
  public:
+  /// Ready for views at once: the samples and d_max are given, no scene is needed.
   AnalyticBackend(SampleSet samples, double d_max, double scale = 6.0, ObjectiveParams params = {})
-      : samples_(std::move(samples)), d_max_(d_max), scale_(scale), params_(params) {}
+      : samples_(std::move(samples)), d_max_(d_max), scale_(scale), params_(params) {
+    accept_calls_without_setup();
+  }
+  /// Takes its samples, d_max and objective from the scene given to setup(), as a plugin does.
+  AnalyticBackend() = default;
 
   /// Samples on a regular grid of the plane z = 0 (normals up), spacing `step`, in [0, size]².
   static SampleSet ground_grid(double size, double step) {
@@ -50,77 +57,8 @@ class AnalyticBackend final : public Backend {
     return objective_;
   }
 
-  void setup(const EngineScene&) override {}
+  BackendSpecs specs() const override { return {"analytic", false, false}; }
   std::string description() const override { return "analytic test backend"; }
-
-  void set_views(std::span<const ViewPose> views) override {
-    poses_.assign(views.begin(), views.end());
-    active_.assign(views.size(), true);
-    mark_changed();
-  }
-  std::uint32_t add_view(const ViewPose& pose) override {
-    poses_.push_back(pose);
-    active_.push_back(true);
-    mark_changed();
-    return static_cast<std::uint32_t>(poses_.size() - 1);
-  }
-  std::size_t num_views() const override { return poses_.size(); }
-  ViewPose view(std::uint32_t id) const override { return poses_.at(id); }
-  bool is_active(std::uint32_t id) const override { return active_.at(id); }
-  void deactivate_views(std::span<const std::uint32_t> ids) override {
-    for (auto id : ids) active_.at(id) = false;
-    mark_changed();
-  }
-  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override {
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      poses_.at(ids[k]) = poses[k];
-      active_.at(ids[k]) = true;
-    }
-    mark_changed();
-  }
-
-  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override {
-    refresh();
-    ++batches_;
-    for (std::size_t k = 0; k < queries.size(); ++k) {
-      const CandidateQuery& q = queries[k];
-      CandidateResult& r = results[k];
-      searched_queries_ += q.search_orientation ? 1 : 0;
-      r.pose.position = q.position;
-      r.pose.yaw_deg = q.search_orientation ? 0.0 : q.yaw_deg;
-      r.pose.pitch_deg = q.search_orientation ? -90.0 : q.pitch_deg;
-      const bool moving = q.moving_view != kNoView;
-      if (moving && !(q.moving_view < poses_.size() && active_[q.moving_view])) {
-        throw Error("analytic backend: moving view " + std::to_string(q.moving_view) + " is not active");
-      }
-      double delta = 0.0;
-      std::uint32_t visible = 0;
-      for (std::size_t s = 0; s < samples_.size(); ++s) {
-        const double w_new = weight(q.position, s);
-        if (w_new <= 0.0) continue;
-        ++visible;
-        // The state without the moving view: its pair terms and its weight leave the sample.
-        const double w_old = moving ? weight(poses_[q.moving_view].position, s) : 0.0;
-        const double sum_w = sum_w_[s] - w_old;
-        const double h = h_[s] - scale_ * w_old * sum_w;
-        const unsigned n = count_[s] - (w_old > 0.0 ? 1u : 0u);
-        const double extra = scale_ * w_new * sum_w;
-        delta += sample_cost(float(h + extra), n + 1, params_) - sample_cost(float(h), n, params_);
-      }
-      r.delta_objective = delta + noise(batches_ * 7919 + k);
-      r.visible_samples = visible;
-    }
-  }
-
-  double removal_delta(std::uint32_t id) override {
-    const double with = objective();
-    active_.at(id) = false;
-    mark_changed();
-    const double without = objective();
-    active_.at(id) = true;
-    mark_changed();
-    return without - with;
-  }
 
   double objective() const override {
     return exact_objective() + noise(changes_) + drift_ * static_cast<double>(changes_);
@@ -153,6 +91,56 @@ class AnalyticBackend final : public Backend {
   std::uint64_t searched_queries() const { return searched_queries_; }
 
  private:
+  void prepare_scene(const EngineScene& scene) override {
+    samples_ = *scene.samples;
+    d_max_ = scene.heuristic->max_distance_m();
+    params_ = scene.options.objective;
+  }
+  // The state is recomputed from the view table on demand: every change only marks it stale.
+  void rebuild_views(std::size_t) override { mark_changed(); }
+  void activate_rays(std::span<const std::uint32_t>) override { mark_changed(); }
+  void deactivate_rays(std::span<const std::uint32_t>) override { mark_changed(); }
+
+  void evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override {
+    refresh();
+    ++batches_;
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+      const CandidateQuery& q = queries[k];
+      CandidateResult& r = results[k];
+      searched_queries_ += q.search_orientation ? 1 : 0;
+      r.pose.position = q.position;
+      r.pose.yaw_deg = q.search_orientation ? 0.0 : q.yaw_deg;
+      r.pose.pitch_deg = q.search_orientation ? -90.0 : q.pitch_deg;
+      const bool moving = q.moving_view != kNoView;
+      double delta = 0.0;
+      std::uint32_t visible = 0;
+      for (std::size_t s = 0; s < samples_.size(); ++s) {
+        const double w_new = weight(q.position, s);
+        if (w_new <= 0.0) continue;
+        ++visible;
+        // The state without the moving view: its pair terms and its weight leave the sample.
+        const double w_old = moving ? weight(view(q.moving_view).position, s) : 0.0;
+        const double sum_w = sum_w_[s] - w_old;
+        const double h = h_[s] - scale_ * w_old * sum_w;
+        const unsigned n = count_[s] - (w_old > 0.0 ? 1u : 0u);
+        const double extra = scale_ * w_new * sum_w;
+        delta += sample_cost(float(h + extra), n + 1, params_) - sample_cost(float(h), n, params_);
+      }
+      r.delta_objective = delta + noise(batches_ * 7919 + k);
+      r.visible_samples = visible;
+    }
+  }
+
+  double view_removal_delta(std::uint32_t id) override {
+    const double with = objective();
+    excluded_ = id;  // as deactivating it (and the emulated noise moves as with a change)
+    mark_changed();
+    const double without = objective();
+    excluded_ = kNoView;
+    mark_changed();
+    return without - with;
+  }
+
   double weight(const Vec3d& p, std::size_t s) const {
     const Vec3d x = samples_.positions[s].cast<double>();
     const Vec3d n = samples_.normals[s].cast<double>();
@@ -177,10 +165,11 @@ class AnalyticBackend final : public Backend {
     sum_w_.assign(n, 0.0);
     count_.assign(n, 0u);
     std::vector<double> h(n, 0.0);
-    for (std::size_t v = 0; v < poses_.size(); ++v) {
-      if (!active_[v]) continue;
+    for (std::uint32_t v = 0; v < num_views(); ++v) {
+      if (!is_active(v) || v == excluded_) continue;
+      const Vec3d position = view(v).position;
       for (std::size_t s = 0; s < n; ++s) {
-        const double w = weight(poses_[v].position, s);
+        const double w = weight(position, s);
         if (w <= 0.0) continue;
         h[s] += scale_ * w * sum_w_[s];
         sum_w_[s] += w;
@@ -199,8 +188,7 @@ class AnalyticBackend final : public Backend {
   double d_max_;
   double scale_;
   ObjectiveParams params_;
-  std::vector<ViewPose> poses_;
-  std::vector<bool> active_;
+  std::uint32_t excluded_ = kNoView;  ///< a view left out of refresh() (removal_delta)
   std::uint64_t batches_ = 0;
   std::uint64_t searched_queries_ = 0;
   mutable bool dirty_ = true;

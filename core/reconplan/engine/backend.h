@@ -113,9 +113,26 @@ struct Hit {
   bool hit() const { return t >= 0.0f; }
 };
 
+/// What a backend is like, for callers that adapt to it (one struct, so that a new capability is a
+/// field, not a virtual).
+struct BackendSpecs {
+  std::string name;                   ///< the plugin's name, as in messages ("cpu backend: ...")
+  /// A call with many candidates costs about as much as one with a few (a GPU: per-call latency
+  /// dominates), so optimizers should rather ask for more candidates per call.
+  bool prefers_wide_batches = false;
+  /// A candidate naming a moving view gets bit for bit the ΔO and pose of the same candidate after
+  /// deactivating that view (CandidateQuery::moving_view), as a backend that updates h
+  /// incrementally with h_after_change does; otherwise the two agree to rounding.
+  bool exact_moving_view_candidates = false;
+};
+
+/// The interface optimizers and the pipeline use. Backends derive from BackendBase
+/// (engine/backend_base.h), which implements the view table and every argument check once.
 class Backend {
  public:
   virtual ~Backend() = default;
+
+  virtual BackendSpecs specs() const = 0;
 
   /// Builds acceleration structures and uploads samples. Throws DeviceError / InputError.
   virtual void setup(const EngineScene& scene) = 0;
@@ -137,10 +154,7 @@ class Backend {
   /// Moves active views to new poses: the same state as deactivate_views(ids) followed by
   /// activate_views(ids, poses). A backend may do it in one update (a GPU backend saves a
   /// refresh of h and O and its synchronisations).
-  virtual void move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
-    deactivate_views(ids);
-    activate_views(ids, poses);
-  }
+  virtual void move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) = 0;
 
   // --- queries against the current state --------------------------------------------------------
   /// For each candidate: the best orientation (spherical histogram search within the gimbal
@@ -149,9 +163,6 @@ class Backend {
   /// evaluated against the same state.
   virtual void evaluate_candidates(std::span<const CandidateQuery> queries,
                                    std::span<CandidateResult> results) = 0;
-  /// True if a call with many candidates costs about as much as one with a few (a GPU: per-call
-  /// latency dominates), so that optimizers should rather ask for more candidates per call.
-  virtual bool prefers_wide_batches() const { return false; }
   /// ΔO if the given active view were deactivated (≥ 0 for a useful view).
   virtual double removal_delta(std::uint32_t id) = 0;
 

@@ -126,7 +126,7 @@ void ViewScheduler::setup(const OptimizationProblem& problem) {
 }
 
 void ViewScheduler::create_search(std::uint32_t id, std::uint64_t salt) {
-  LocalSearchContext context{problem_.airspace, problem_.max_view_distance_m, problem_.backend->prefers_wide_batches()};
+  LocalSearchContext context{problem_.airspace, problem_.max_view_distance_m, problem_.backend->specs().prefers_wide_batches};
   auto rng = derive_stream(problem_.seed, StreamPurpose::ViewCreation, id, salt);
   views_[id].search = strategy_->create(problem_.backend->view(id).position, context, rng);
 }
@@ -186,14 +186,14 @@ std::vector<std::uint32_t> ViewScheduler::select_independent_set(std::uint64_t r
 
 double ViewScheduler::relaxed_spacing() const {
   const bool relaxed = options_.independence == Independence::Relaxed ||
-                       (options_.independence == Independence::Auto && problem_.backend->prefers_wide_batches());
+                       (options_.independence == Independence::Auto && problem_.backend->specs().prefers_wide_batches);
   if (!relaxed) return -1.0;
   return options_.relaxed_spacing_m > 0.0 ? options_.relaxed_spacing_m : 0.5 * problem_.max_view_distance_m;
 }
 
 bool ViewScheduler::keeps_known_orientations() const {
   return options_.reevaluated_orientation == ReevaluatedOrientation::Keep ||
-         (options_.reevaluated_orientation == ReevaluatedOrientation::Auto && problem_.backend->prefers_wide_batches());
+         (options_.reevaluated_orientation == ReevaluatedOrientation::Auto && problem_.backend->specs().prefers_wide_batches);
 }
 
 double ViewScheduler::optimize_set(const std::vector<std::uint32_t>& set, std::uint64_t round) {

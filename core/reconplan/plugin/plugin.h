@@ -60,10 +60,15 @@ inline constexpr const char* kPluginEntrySymbol = "reconplan_plugin_entry";
     return static_cast<void*>(static_cast<Interface*>(new Class(params)));                        \
   }                                                                                               \
   }                                                                                               \
+  RECONPLAN_EXPORT_PLUGIN_FACTORY(Interface, &Class::schema, &reconplan_plugin_create_, Name, Summary)
+
+/// The entry point of a plugin whose objects are made by `Create` (void* (const ParameterSet&)),
+/// e.g. one that can only explain why it cannot run in this build.
+#define RECONPLAN_EXPORT_PLUGIN_FACTORY(Interface, Schema, Create, Name, Summary)                  \
   extern "C" BOOST_SYMBOL_EXPORT const ::reconplan::PluginManifest* reconplan_plugin_entry() {    \
     static const ::reconplan::PluginManifest manifest{                                            \
         ::reconplan::kPluginAbiVersion,                                                           \
         ::reconplan::plugin_kind_name(::reconplan::PluginKindOf<Interface>::value), Name, Summary, \
-        &Class::schema, &reconplan_plugin_create_};                                               \
+        Schema, Create};                                                                          \
     return &manifest;                                                                             \
   }

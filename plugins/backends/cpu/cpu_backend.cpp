@@ -1,10 +1,4 @@
-// Backend plugin `cpu`: the reconstructability engine with Embree 3 and TBB.
-//
-// | parameter      | default | unit | meaning                                                        |
-// |----------------|---------|------|----------------------------------------------------------------|
-// | ray_epsilon_m  | 0.02    | m    | visibility segments stop this short of the sample (self-hits)   |
-// | cell_size_m    | 0       | m    | cell of the sample grid for range queries; 0: d_max / 10 (≥ 1)  |
-// | occlusion      | stream  |      | `stream`: coherent rtcOccluded1M per cell batch; `single`: rtcOccluded1 |
+// Backend plugin `cpu`: the reconstructability engine with Embree 3 and TBB (parameters in schema()).
 #include "cpu_backend.h"
 
 #include <algorithm>
@@ -54,58 +48,14 @@ CpuBackend::CpuBackend(const ParameterSet& params)
 
 CpuBackend::~CpuBackend() = default;
 
-void CpuBackend::require_setup(const char* what) const {
-  if (!ready_) throw Error(std::string("cpu backend: ") + what + " called before setup() (a caller bug)");
-}
-
-void CpuBackend::check_id(std::uint32_t id, const char* what) const {
-  if (id >= views_.size()) {
-    throw Error(std::string("cpu backend: ") + what + ": view id " + std::to_string(id) + " does not exist (" +
-                std::to_string(views_.size()) + " views)");
-  }
-}
-
-void CpuBackend::setup(const EngineScene& scene) {
-  if (!scene.proxy || !scene.samples || !scene.heuristic) {
-    throw Error("cpu backend: setup() needs a proxy, samples and a heuristic (a caller bug)");
-  }
+void CpuBackend::prepare_scene(const EngineScene& scene) {
   const SampleSet& samples = *scene.samples;
-  if (samples.normals.size() != samples.size()) {
-    throw InputError("cpu backend: " + std::to_string(samples.size()) + " samples but " +
-                     std::to_string(samples.normals.size()) + " normals");
-  }
-  if (samples.size() >= 0xFFFFFFF0u) throw InputError("cpu backend: more than 4 billion samples");
-  scene.camera.check();
-  const EngineOptions& o = scene.options;
-  if (!(o.max_observation_angle_deg > 0.0 && o.max_observation_angle_deg <= 90.0)) {
-    throw ConfigError("engine.max_observation_angle_deg = " + std::to_string(o.max_observation_angle_deg) +
-                      " must lie in (0, 90]");
-  }
-  if (!(o.objective.h_max > 0.0f) || !(o.objective.lambda >= 0.0f)) {
-    throw ConfigError("engine.h_max must be > 0 and engine.lambda >= 0");
-  }
-  if (o.threads < 0) throw ConfigError("engine.threads must be >= 0 (0 = all hardware threads)");
-  scene_ = scene;
-  objective_params_ = o.objective;
-  limits_.max_distance_m = static_cast<float>(scene.heuristic->max_distance_m());
-  if (!(limits_.max_distance_m > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
-  limits_.cos_max_angle = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
-  limits_.frustum = frustum_shape(scene.camera, o.fov_margin_deg);
-  search_band_ = elevation_band(o.min_pitch_deg, o.max_pitch_deg, frustum_half_diagonal_rad(limits_.frustum));
-
-  OrientationSearchSettings search;
-  search.frustum = limits_.frustum;
-  search.min_pitch_deg = o.min_pitch_deg;
-  search.max_pitch_deg = o.max_pitch_deg;
-  search.resolution_deg = o.orientation_resolution_deg;
-  search.subdivisions = o.histogram_subdivisions;
-  search_ = std::make_unique<OrientationSearch>(search);
-
-  arena_ = o.threads > 0 ? std::make_unique<tbb::task_arena>(o.threads) : std::make_unique<tbb::task_arena>();
+  objective_params_ = scene.options.objective;
+  const int threads = scene.options.threads;
+  arena_ = threads > 0 ? std::make_unique<tbb::task_arena>(threads) : std::make_unique<tbb::task_arena>();
   arena_->execute([&] {
-    validate_mesh(*scene.proxy, "proxy mesh");
     embree_ = std::make_unique<EmbreeScene>(*scene.proxy);
-    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, limits_.max_distance_m / 10.0);
+    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, limits().max_distance_m / 10.0);
     grid_ = std::make_unique<SampleGrid>(samples.positions, static_cast<float>(cell));
   });
 
@@ -117,17 +67,12 @@ void CpuBackend::setup(const EngineScene& scene) {
     const std::uint32_t s = external_of_[k];
     const Vec3f& p = samples.positions[s];
     const Vec3f& nn = samples.normals[s];
-    if (!p.allFinite() || !nn.allFinite() || std::abs(nn.norm() - 1.0f) > 1e-3f) {
-      throw InputError("cpu backend: sample " + std::to_string(s) + " has a non-finite position or a normal that is not unit");
-    }
     px_[k] = p.x(), py_[k] = p.y(), pz_[k] = p.z();
     nx_[k] = nn.x(), ny_[k] = nn.y(), nz_[k] = nn.z();
     cell_of_[k] = grid_->cell_of_sorted(k);
   }
-  ready_ = true;
-  set_views({});
   spdlog::debug("cpu backend: {} samples in {} cells of {:.2f} m, d_max {:.1f} m", n, grid_->num_cells(),
-                grid_->cell_size(), limits_.max_distance_m);
+                grid_->cell_size(), limits().max_distance_m);
 }
 
 std::string CpuBackend::description() const {
@@ -143,7 +88,7 @@ CpuBackend::Filter CpuBackend::frustum_filter(const ViewPose& pose) const {
   const CameraRotation& rot = f.region.rotation;
   // Outward plane normals in camera coordinates (x right, y down, z forward), mapped to the world
   // by the transposed rotation: n_world = n.x·right + n.y·down + n.z·forward.
-  const float tw = limits_.frustum.tan_half_width, th = limits_.frustum.tan_half_height;
+  const float tw = limits().frustum.tan_half_width, th = limits().frustum.tan_half_height;
   const float camera_normals[5][3] = {{1, 0, -tw}, {-1, 0, -tw}, {0, 1, -th}, {0, -1, -th}, {0, 0, -1}};
   for (int i = 0; i < 5; ++i) {
     for (int a = 0; a < 3; ++a) {
@@ -169,7 +114,7 @@ bool CpuBackend::cell_outside_frustum(const Filter& f, std::uint32_t cell) const
 
 std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vector<RTCRay>* rays_out) const {
   std::vector<std::uint32_t> cells;
-  grid_->cells_in_ball(f.centre, limits_.max_distance_m, cells);
+  grid_->cells_in_ball(f.centre, limits().max_distance_m, cells);
   std::vector<std::uint32_t> kept;
   kept.reserve(cells.size());
   for (std::uint32_t c : cells) {
@@ -211,7 +156,7 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
           }
           float dist;
           if (!passes_visibility_tests(px_[s] - centre[0], py_[s] - centre[1], pz_[s] - centre[2], nx_[s], ny_[s],
-                                       nz_[s], limits_, f.region, dist)) {
+                                       nz_[s], limits(), f.region, dist)) {
             continue;
           }
           const float p[3] = {px_[s], py_[s], pz_[s]};
@@ -283,7 +228,7 @@ std::vector<float> CpuBackend::h_changes(std::span<const std::uint32_t> samples,
   std::vector<RayGainQuery> queries(samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) queries[k] = RayGainQuery{samples[k], rays[k]};
   std::vector<float> delta(samples.size());
-  if (!queries.empty()) scene_.heuristic->ray_gains(store_.view(), queries, delta);
+  if (!queries.empty()) scene().heuristic->ray_gains(store_.view(), queries, delta);
   return delta;
 }
 
@@ -305,9 +250,10 @@ void CpuBackend::apply_h_changes(std::span<const std::uint32_t> samples, std::sp
   objective_ += delta;
 }
 
-void CpuBackend::set_views(std::span<const ViewPose> poses) {
-  require_setup("set_views");
+void CpuBackend::rebuild_views(std::size_t) {
   const auto t0 = now_ns();
+  std::vector<ViewPose> poses(num_views());
+  for (std::uint32_t v = 0; v < poses.size(); ++v) poses[v] = view(v);
   const std::size_t n = px_.size();
   std::vector<std::vector<std::uint32_t>> samples_of_view(poses.size());
   std::vector<std::vector<ObservationRay>> rays_of_view(poses.size());
@@ -319,15 +265,9 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
     store_.build(static_cast<std::uint32_t>(n), samples_of_view, rays_of_view);
     rays_of_view.clear();
     h_.assign(n, 0.0f);
-    scene_.heuristic->sample_values(store_.view(), {}, h_);
+    scene().heuristic->sample_values(store_.view(), {}, h_);
   });
-  views_.clear();
-  views_.resize(poses.size());
-  for (std::size_t v = 0; v < poses.size(); ++v) {
-    views_[v].pose = poses[v];
-    views_[v].active = true;
-    views_[v].samples = std::move(samples_of_view[v]);
-  }
+  view_samples_ = std::move(samples_of_view);
   objective_ = 0.0;
   num_unseen_ = 0;
   num_open_ = 0;
@@ -341,28 +281,8 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   build_ns_ += now_ns() - t0;
 }
 
-std::uint32_t CpuBackend::add_view(const ViewPose& pose) {
-  require_setup("add_view");
-  if (views_.size() >= kCandidateView - 1) throw Error("cpu backend: too many views");
-  const auto id = static_cast<std::uint32_t>(views_.size());
-  views_.emplace_back();
-  activate_one(id, pose);
-  return id;
-}
-
-ViewPose CpuBackend::view(std::uint32_t id) const {
-  check_id(id, "view");
-  return views_[id].pose;
-}
-
-bool CpuBackend::is_active(std::uint32_t id) const {
-  check_id(id, "is_active");
-  return views_[id].active;
-}
-
 void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
   const auto t0 = now_ns();
-  ViewRecord& view = views_[id];
   arena_->execute([&] {
     std::vector<std::uint32_t> samples = gather_visible(frustum_filter(pose));
     const std::vector<ObservationRay> rays = observation_rays(pose.position, samples, id);
@@ -371,10 +291,8 @@ void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
     for (std::uint32_t s : samples) num_unseen_ -= store_.count(s) == 0;
     store_.add(samples, rays);
     apply_h_changes(samples, delta_h, 1.0f, old_cost);
-    view.samples = std::move(samples);
+    view_samples_[id] = std::move(samples);
   });
-  view.pose = pose;
-  view.active = true;
   moving_cache_.clear();
   ++activations_;
   update_ns_ += now_ns() - t0;
@@ -382,40 +300,33 @@ void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
 
 void CpuBackend::deactivate_one(std::uint32_t id) {
   const auto t0 = now_ns();
-  ViewRecord& view = views_[id];
+  std::vector<std::uint32_t>& samples = view_samples_[id];
   arena_->execute([&] {
-    const std::vector<double> old_cost = costs(view.samples);
-    const std::vector<float> delta_h = h_changes(view.samples, store_.rays_of(view.samples, id));
-    store_.remove(view.samples, id);
-    for (std::uint32_t s : view.samples) num_unseen_ += store_.count(s) == 0;
-    apply_h_changes(view.samples, delta_h, -1.0f, old_cost);
+    const std::vector<double> old_cost = costs(samples);
+    const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
+    store_.remove(samples, id);
+    for (std::uint32_t s : samples) num_unseen_ += store_.count(s) == 0;
+    apply_h_changes(samples, delta_h, -1.0f, old_cost);
   });
-  std::vector<std::uint32_t>().swap(view.samples);
-  view.active = false;
+  std::vector<std::uint32_t>().swap(samples);
   moving_cache_.clear();
   ++deactivations_;
   update_ns_ += now_ns() - t0;
 }
 
-void CpuBackend::deactivate_views(std::span<const std::uint32_t> ids) {
-  require_setup("deactivate_views");
-  check_view_transition("cpu", "deactivate_views", ids, views_.size(), true,
-                        [&](std::uint32_t id) { return views_[id].active; });
+void CpuBackend::deactivate_rays(std::span<const std::uint32_t> ids) {
   for (std::uint32_t id : ids) deactivate_one(id);
 }
 
-void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
-  require_setup("activate_views");
-  check_pose_count("cpu", "activate_views", ids.size(), poses.size());
-  check_view_transition("cpu", "activate_views", ids, views_.size(), false,
-                        [&](std::uint32_t id) { return views_[id].active; });
-  for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);
+void CpuBackend::activate_rays(std::span<const std::uint32_t> ids) {
+  view_samples_.resize(num_views());
+  for (std::uint32_t id : ids) activate_one(id, view(id));
 }
 
 CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   MovingView m;
   m.id = id;
-  const std::vector<std::uint32_t>& samples = views_[id].samples;
+  const std::vector<std::uint32_t>& samples = view_samples_[id];
   const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
   m.index_of.assign(px_.size(), -1);
   m.h_without.resize(samples.size());
@@ -437,7 +348,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
   fixed.pitch_deg = q.pitch_deg;
   // Searched: only directions that some frustum within the pitch range can contain.
   Filter f = frustum_filter(fixed);
-  if (q.search_orientation) f.region = search_band_;
+  if (q.search_orientation) f.region = search_band();
   f.only_open = true;
   f.moving = moving;
   const std::vector<std::uint32_t> ids = gather_visible(f);
@@ -454,7 +365,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
     const float inv = 1.0f / queries[k].ray.distance_m;
     dx[k] = (p[0] - c[0]) * inv, dy[k] = (p[1] - c[1]) * inv, dz[k] = (p[2] - c[2]) * inv;
   }
-  scene_.heuristic->ray_gains(store_.view(), queries, gain);
+  scene().heuristic->ray_gains(store_.view(), queries, gain);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const std::uint32_t s = ids[k];
     SampleState state{h_[s], store_.count(s)};
@@ -463,7 +374,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
   }
   const GainDirections dirs{dx, dy, dz, gain};
   const OrientationChoice choice =
-      q.search_orientation ? search_->search(dirs) : search_->evaluate(q.yaw_deg, q.pitch_deg, dirs);
+      q.search_orientation ? orientation_search().search(dirs) : orientation_search().evaluate(q.yaw_deg, q.pitch_deg, dirs);
   CandidateResult result;
   result.pose.position = q.position;
   result.pose.yaw_deg = choice.yaw_deg;
@@ -473,10 +384,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
   return result;
 }
 
-void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
-  require_setup("evaluate_candidates");
-  check_candidate_queries("cpu", queries, results.size(), views_.size(),
-                          [&](std::uint32_t id) { return views_[id].active; });
+void CpuBackend::evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   const auto t0 = now_ns();
   arena_->execute([&] {
     // Each moving view's samples and h without it, once until the state changes.
@@ -500,17 +408,14 @@ void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, st
   candidate_ns_.fetch_add(now_ns() - t0, std::memory_order_relaxed);
 }
 
-double CpuBackend::removal_delta(std::uint32_t id) {
-  require_setup("removal_delta");
-  check_id(id, "removal_delta");
-  const ViewRecord& view = views_[id];
-  if (!view.active) throw Error("cpu backend: removal_delta: view " + std::to_string(id) + " is not active");
+double CpuBackend::view_removal_delta(std::uint32_t id) {
+  const std::vector<std::uint32_t>& samples = view_samples_[id];
   double delta = 0.0;
   arena_->execute([&] {
     // The view's pair terms (ray_gains skips the view's own ray in each list).
-    const std::vector<float> dh = h_changes(view.samples, observation_rays(view.pose.position, view.samples, id));
+    const std::vector<float> dh = h_changes(samples, observation_rays(view(id).position, samples, id));
     for (std::size_t k = 0; k < dh.size(); ++k) {
-      const std::uint32_t s = view.samples[k];
+      const std::uint32_t s = samples[k];
       delta += removal_change(h_[s], store_.count(s), dh[k], objective_params_);
     }
   });
@@ -526,7 +431,7 @@ ProgressFigures CpuBackend::progress() const {
 EngineFigures CpuBackend::figures() const {
   require_setup("figures");
   EngineFigures f = compute_figures(h_, store_.counts(), objective_params_);
-  for (const auto& v : views_) f.num_active_views += v.active;
+  for (std::uint32_t v = 0; v < num_views(); ++v) f.num_active_views += is_active(v);
   f.num_observation_rays = store_.num_rays();
   f.observation_bytes = store_.ray_bytes();
   return f;
@@ -579,7 +484,7 @@ nlohmann::json CpuBackend::statistics() const {
   j["observation_ray_bytes"] = store_.ray_bytes();
   j["observation_index_bytes"] = store_.index_bytes();
   std::size_t view_bytes = 0;
-  for (const auto& v : views_) view_bytes += v.samples.capacity() * sizeof(std::uint32_t);
+  for (const auto& v : view_samples_) view_bytes += v.capacity() * sizeof(std::uint32_t);
   j["view_sample_bytes"] = view_bytes;
   j["bytes_per_observation_ray"] = store_.num_rays() ? double(store_.ray_bytes()) / store_.num_rays() : 0.0;
   j["list_relocations"] = store_.relocations();

@@ -19,7 +19,7 @@
 #include "embree_scene.h"
 #include "observation_store.h"
 #include "reconplan/config/parameters.h"
-#include "reconplan/engine/backend.h"
+#include "reconplan/engine/backend_base.h"
 #include "reconplan/engine/frustum.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/orientation_search.h"
@@ -28,25 +28,14 @@
 
 namespace reconplan::cpu {
 
-class CpuBackend final : public Backend {
+class CpuBackend final : public BackendBase {
  public:
   static ParameterSchema schema();
   explicit CpuBackend(const ParameterSet& params);
   ~CpuBackend() override;
 
-  void setup(const EngineScene& scene) override;
+  BackendSpecs specs() const override { return {"cpu", false, true}; }
   std::string description() const override;
-
-  void set_views(std::span<const ViewPose> views) override;
-  std::uint32_t add_view(const ViewPose& pose) override;
-  std::size_t num_views() const override { return views_.size(); }
-  ViewPose view(std::uint32_t id) const override;
-  bool is_active(std::uint32_t id) const override;
-  void deactivate_views(std::span<const std::uint32_t> ids) override;
-  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
-
-  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
-  double removal_delta(std::uint32_t id) override;
 
   double objective() const override { return objective_; }
   EngineFigures figures() const override;
@@ -59,7 +48,13 @@ class CpuBackend final : public Backend {
   nlohmann::json microbenchmark(const nlohmann::json& request) override;
 
  private:
-  /// Which samples a visibility query considers (before the occlusion test).
+  void prepare_scene(const EngineScene& scene) override;
+  void rebuild_views(std::size_t previous_views) override;
+  void activate_rays(std::span<const std::uint32_t> ids) override;
+  void deactivate_rays(std::span<const std::uint32_t> ids) override;
+  void evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
+  double view_removal_delta(std::uint32_t id) override;
+
   /// A candidate's moving view (CandidateQuery::moving_view), prepared once per state: h of the
   /// samples it sees as it would be without it, and which cells hold samples that it alone keeps
   /// at h_max (open without it, so the candidate's cell and sample culling must keep them).
@@ -105,14 +100,6 @@ class CpuBackend final : public Backend {
   void apply_h_changes(std::span<const std::uint32_t> samples, std::span<const float> delta_h, float sign,
                        const std::vector<double>& old_cost);
   std::vector<double> costs(std::span<const std::uint32_t> samples) const;
-  void require_setup(const char* what) const;
-  void check_id(std::uint32_t id, const char* what) const;
-
-  struct ViewRecord {
-    ViewPose pose;
-    bool active = false;
-    std::vector<std::uint32_t> samples;  ///< internal ids it sees (ascending) while active
-  };
 
   // parameters
   double ray_epsilon_m_;
@@ -120,14 +107,9 @@ class CpuBackend final : public Backend {
   bool single_rays_;
 
   // scene
-  EngineScene scene_;
-  bool ready_ = false;
   std::unique_ptr<tbb::task_arena> arena_;
   std::unique_ptr<EmbreeScene> embree_;
   std::unique_ptr<SampleGrid> grid_;
-  std::unique_ptr<OrientationSearch> search_;
-  VisibilityLimits limits_;
-  ViewRegion search_band_;  ///< the orientation search's elevation band
   ObjectiveParams objective_params_;
 
   // samples in internal (cell) order
@@ -139,7 +121,7 @@ class CpuBackend final : public Backend {
   // state
   std::vector<float> h_;
   ObservationStore store_;
-  std::vector<ViewRecord> views_;
+  std::vector<std::vector<std::uint32_t>> view_samples_;  ///< per view: internal ids it sees (ascending) while active
   double objective_ = 0.0;
   std::size_t num_unseen_ = 0;
   std::size_t num_open_ = 0;  ///< samples with h < h_max (Σ open_in_cell_)

@@ -19,8 +19,8 @@ nlohmann::json CpuBackend::microbenchmark(const nlohmann::json& request) {
   require_setup("microbenchmark");
   const int repetitions = request.is_object() ? std::max(1, request.value("repetitions", 1)) : 1;
   std::vector<ViewPose> poses;
-  for (const auto& v : views_) {
-    if (v.active) poses.push_back(v.pose);
+  for (std::uint32_t v = 0; v < num_views(); ++v) {
+    if (is_active(v)) poses.push_back(view(v));
   }
   nlohmann::json out;
   out["views"] = poses.size();

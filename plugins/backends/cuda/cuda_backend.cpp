@@ -1,27 +1,16 @@
-// Backend plugin `cuda`: the reconstructability engine on an NVIDIA GPU (see cuda_backend.h).
-//
-// | parameter              | default  | unit | meaning                                                         |
-// |------------------------|----------|------|-----------------------------------------------------------------|
-// | device                 | 0        |      | CUDA device index                                               |
-// | ray_epsilon_m          | 0.02     | m    | visibility segments stop this short of the sample (as `cpu`)     |
-// | max_queries_per_launch | 67108864 |      | visible (candidate, sample) pairs per launch group (~60 B each)  |
-// | time_kernels           | false    |      | GPU time per phase in the statistics (CUDA events; docs/gpu.md)  |
-//
-// Without nvcc at build time the plugin still loads; setup() then throws a DeviceError that says
-// how to get a CUDA build.
+// Backend plugin `cuda`: the reconstructability engine on an NVIDIA GPU (see cuda_backend.h;
+// parameters in schema()). Without nvcc at build time the plugin still loads (so that `reconplan
+// plugins` lists it and `backend: auto` falls back to cpu), and creating it throws a DeviceError
+// that says how to get a CUDA build.
 #include "cuda_backend.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <numbers>
 
-#include <boost/config.hpp>
 #include <spdlog/spdlog.h>
 
-#include "reconplan/engine/view_transition_checks.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/plugin/plugin.h"
 #include "reconplan/util/error.h"
@@ -40,7 +29,6 @@
 namespace reconplan::cuda {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 [[maybe_unused]] constexpr const char* kNoCudaMessage =
     "cuda backend: this build of reconplan has no CUDA code (nvcc was not found when it was compiled); install the "
     "CUDA toolkit (nvcc) and rebuild, or set `backend: cpu` (or `backend: auto`)";
@@ -61,6 +49,8 @@ ParameterSchema CudaBackend::schema() {
   return s;
 }
 
+#if defined(RECONPLAN_WITH_CUDA)
+
 // The device is checked at construction, so that `backend: auto` (pipeline/backend_selection.cpp)
 // can fall back to cpu on the DeviceError before any work is done.
 CudaBackend::CudaBackend(const ParameterSet& params)
@@ -68,77 +58,8 @@ CudaBackend::CudaBackend(const ParameterSet& params)
       ray_epsilon_m_(params.get_real("ray_epsilon_m")),
       max_queries_(params.get_int("max_queries_per_launch")),
       time_kernels_(params.get_bool("time_kernels")) {
-#if defined(RECONPLAN_WITH_CUDA)
   open_device(device_index_);
-#else
-  throw DeviceError(kNoCudaMessage);
-#endif
 }
-
-void CudaBackend::require_setup(const char* what) const {
-  if (!device_) throw Error(std::string("cuda backend: ") + what + " called before setup() (a caller bug)");
-}
-
-void CudaBackend::check_id(std::uint32_t id, const char* what) const {
-  if (id >= views_.size()) {
-    throw Error(std::string("cuda backend: ") + what + ": view id " + std::to_string(id) + " does not exist (" +
-                std::to_string(views_.size()) + " views)");
-  }
-}
-
-ViewPose CudaBackend::view(std::uint32_t id) const {
-  check_id(id, "view");
-  return views_[id].pose;
-}
-
-bool CudaBackend::is_active(std::uint32_t id) const {
-  check_id(id, "is_active");
-  return views_[id].active;
-}
-
-#if !defined(RECONPLAN_WITH_CUDA)
-
-// ------------------------------------------------------------------------------------------------
-// Built without nvcc: the plugin loads (so `reconplan plugins` lists it) but cannot run.
-struct DeviceState {};
-
-CudaBackend::~CudaBackend() = default;
-
-void CudaBackend::setup(const EngineScene&) { throw DeviceError(kNoCudaMessage); }
-std::string CudaBackend::description() const { return "cuda: not available (built without CUDA)"; }
-void CudaBackend::set_views(std::span<const ViewPose>) { require_setup("set_views"); }
-std::uint32_t CudaBackend::add_view(const ViewPose&) { require_setup("add_view"); return 0; }
-void CudaBackend::deactivate_views(std::span<const std::uint32_t>) { require_setup("deactivate_views"); }
-void CudaBackend::activate_views(std::span<const std::uint32_t>, std::span<const ViewPose>) { require_setup("activate_views"); }
-void CudaBackend::move_views(std::span<const std::uint32_t>, std::span<const ViewPose>) { require_setup("move_views"); }
-void CudaBackend::evaluate_candidates(std::span<const CandidateQuery>, std::span<CandidateResult>) { require_setup("evaluate_candidates"); }
-double CudaBackend::removal_delta(std::uint32_t) { require_setup("removal_delta"); return 0.0; }
-double CudaBackend::objective() const { require_setup("objective"); return 0.0; }
-EngineFigures CudaBackend::figures() const { require_setup("figures"); return {}; }
-ProgressFigures CudaBackend::progress() const { require_setup("progress"); return {}; }
-std::vector<float> CudaBackend::sample_values() const { require_setup("sample_values"); return {}; }
-std::vector<std::uint32_t> CudaBackend::observation_counts() const { require_setup("observation_counts"); return {}; }
-std::vector<std::uint32_t> CudaBackend::visible_samples(const ViewPose&) { require_setup("visible_samples"); return {}; }
-void CudaBackend::intersect(std::span<const Ray>, std::span<Hit>) const { require_setup("intersect"); }
-nlohmann::json CudaBackend::statistics() const { return {{"available", false}}; }
-nlohmann::json CudaBackend::microbenchmark(const nlohmann::json&) { require_setup("microbenchmark"); return {}; }
-void CudaBackend::add_rays(std::span<const std::uint32_t>) {}
-void CudaBackend::remove_rays(std::span<const std::uint32_t>) {}
-void CudaBackend::refresh() {}
-
-}  // namespace reconplan::cuda
-
-/// `backend: auto` asks this before choosing: 1 if a usable device is present, else 0 with the
-/// reason (NUL-terminated, truncated to `capacity`) in `reason`.
-extern "C" BOOST_SYMBOL_EXPORT int reconplan_cuda_device_usable(int device, char* reason, int capacity) {
-  (void)device;
-  if (reason && capacity > 0) {
-    std::snprintf(reason, static_cast<std::size_t>(capacity), "%s", reconplan::cuda::kNoCudaMessage);
-  }
-  return 0;
-}
-
-#else
 
 // ------------------------------------------------------------------------------------------------
 struct DeviceState {
@@ -146,7 +67,6 @@ struct DeviceState {
   cudaStream_t stream = nullptr;
   std::unique_ptr<DeviceScene> scene;
   std::unique_ptr<VisibilityPass> pass;
-  std::unique_ptr<OrientationSearch> search;
   std::unique_ptr<DeviceOrientationTables> tables;
   VisibilityRules rules;
   ObjectiveParams params;
@@ -287,10 +207,7 @@ struct DeviceState {
 
 CudaBackend::~CudaBackend() = default;
 
-void CudaBackend::setup(const EngineScene& scene) {
-  if (!scene.proxy || !scene.samples || !scene.heuristic) {
-    throw Error("cuda backend: setup() needs a proxy, samples and a heuristic (a caller bug)");
-  }
+void CudaBackend::prepare_scene(const EngineScene& scene) {
   const auto t0 = std::chrono::steady_clock::now();
   auto d = std::make_unique<DeviceState>();
   d->info = open_device(device_index_);
@@ -300,53 +217,20 @@ void CudaBackend::setup(const EngineScene& scene) {
                       "reconplan with the CUDA toolkit or set `backend: cpu`");
   }
   const SampleSet& samples = *scene.samples;
-  if (samples.normals.size() != samples.size()) {
-    throw InputError("cuda backend: " + std::to_string(samples.size()) + " samples but " +
-                     std::to_string(samples.normals.size()) + " normals");
-  }
-  for (std::size_t s = 0; s < samples.size(); ++s) {
-    const Vec3f& p = samples.positions[s];
-    const Vec3f& n = samples.normals[s];
-    if (!p.allFinite() || !n.allFinite() || std::abs(n.norm() - 1.0f) > 1e-3f) {
-      throw InputError("cuda backend: sample " + std::to_string(s) +
-                       " has a non-finite position or a normal that is not unit");
-    }
-  }
-  scene.camera.check();
   const EngineOptions& o = scene.options;
-  if (!(o.max_observation_angle_deg > 0.0 && o.max_observation_angle_deg <= 90.0)) {
-    throw ConfigError("engine.max_observation_angle_deg = " + std::to_string(o.max_observation_angle_deg) +
-                      " must lie in (0, 90]");
-  }
-  if (!(o.objective.h_max > 0.0f) || !(o.objective.lambda >= 0.0f)) {
-    throw ConfigError("engine.h_max must be > 0 and engine.lambda >= 0");
-  }
   if (o.histogram_subdivisions > 5) {
     throw ConfigError("engine.histogram_subdivisions = " + std::to_string(o.histogram_subdivisions) +
                       ": the cuda backend supports at most 5 (10242 bins)");
   }
-  validate_mesh(*scene.proxy, "proxy mesh");
   // A blocking stream: the synchronous copies of DeviceBuffer (legacy stream) stay ordered with it.
   check_cuda(cudaStreamCreate(&d->stream), "creating a CUDA stream");
 
   d->params = o.objective;
-  VisibilityLimits& limits = d->rules.limits;
-  limits.max_distance_m = static_cast<float>(scene.heuristic->max_distance_m());
-  if (!(limits.max_distance_m > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
-  limits.cos_max_angle = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
-  limits.frustum = frustum_shape(scene.camera, o.fov_margin_deg);
+  d->rules.limits = limits();
   d->rules.ray_epsilon_m = static_cast<float>(ray_epsilon_m_);
   d->rules.h_max = o.objective.h_max;
-  d->search_band = elevation_band(o.min_pitch_deg, o.max_pitch_deg, frustum_half_diagonal_rad(limits.frustum));
-
-  OrientationSearchSettings search;
-  search.frustum = limits.frustum;
-  search.min_pitch_deg = o.min_pitch_deg;
-  search.max_pitch_deg = o.max_pitch_deg;
-  search.resolution_deg = o.orientation_resolution_deg;
-  search.subdivisions = o.histogram_subdivisions;
-  d->search = std::make_unique<OrientationSearch>(search);
-  d->tables = std::make_unique<DeviceOrientationTables>(*d->search);
+  d->search_band = search_band();
+  d->tables = std::make_unique<DeviceOrientationTables>(orientation_search());
 
   d->scene = std::make_unique<DeviceScene>(*scene.proxy, samples);
   d->pass = std::make_unique<VisibilityPass>(*d->scene, static_cast<std::uint32_t>(max_queries_), d->profile);
@@ -366,10 +250,7 @@ void CudaBackend::setup(const EngineScene& scene) {
   d->sync("initialising the device state");
   d->relocate(2);
   d->setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  scene_ = scene;
   device_ = std::move(d);
-  views_.clear();
-  refresh();
   spdlog::info("cuda backend: {} on {}; {} samples, BVH of {} triangles ({} nodes, depth {}) built in {:.2f} s",
                description(), describe(device_->info), n, scene.proxy->num_triangles(),
                device_->scene->build_figures().bvh_nodes, device_->scene->build_figures().bvh_depth,
@@ -394,7 +275,7 @@ void CudaBackend::refresh() {
   auto phase = d.profile.phase(d.stream, "refresh: h of changed samples, O");
   if (dirty > 0) {
     d.values.reserve_discard(dirty, "h of changed samples");
-    scene_.heuristic->device_sample_values(d.lists_view(), d.dirty.data(), dirty, d.values.data(), d.stream);
+    scene().heuristic->device_sample_values(d.lists_view(), d.dirty.data(), dirty, d.values.data(), d.stream);
     launch_scatter_values(d.dirty.data(), dirty, d.values.data(), d.h.data(), d.stream);
   }
   check_cuda(cudaMemsetAsync(d.sum.data(), 0, sizeof(long long), d.stream), "cudaMemsetAsync");
@@ -418,7 +299,7 @@ void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
   if (ids.empty()) return;
   std::vector<DeviceCandidate> cands;
   cands.reserve(ids.size());
-  for (std::uint32_t id : ids) cands.push_back(d.frustum_candidate(views_[id].pose, id, false));
+  for (std::uint32_t id : ids) cands.push_back(d.frustum_candidate(view(id), id, false));
   d.candidates.upload_async(cands, d.stream, "views to activate");
   d.pass->run(d.candidates.data(), static_cast<std::uint32_t>(cands.size()), d.rules_now(), d.stream,
               [&](const VisibleGroup& g) {
@@ -426,7 +307,7 @@ void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
                 auto phase = d.profile.phase(d.stream, "adding rays: pair terms, list writes");
                 // Each new ray's pair terms with the rays already there: h grows by exactly that.
                 d.gains.reserve_discard(g.num_queries, "ray gains");
-                scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(),
+                scene().heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(),
                                                    d.stream);
                 d.slots.reserve_discard(g.num_queries, "list slots");
                 d.clear_counters();
@@ -440,30 +321,24 @@ void CudaBackend::add_rays(std::span<const std::uint32_t> ids) {
                                          d.count.data(), d.h.data(), d.stream);
                 d.num_rays += g.num_queries;
               });
-  for (std::uint32_t id : ids) views_[id].active = true;
   refresh();
 }
 
-void CudaBackend::set_views(std::span<const ViewPose> poses) {
-  require_setup("set_views");
+void CudaBackend::rebuild_views(std::size_t previous_views) {
   const auto t0 = std::chrono::steady_clock::now();
   DeviceState& d = *device_;
   d.profile.call_started("set_views");
   // Empty every list (marking them touched, so that their h is recomputed as well).
-  if (!views_.empty()) {
-    const std::vector<std::uint8_t> all(views_.size(), 1);
+  if (previous_views > 0) {
+    const std::vector<std::uint8_t> all(previous_views, 1);
     d.removed.upload_async(all, d.stream, "views to remove");
     launch_remove_views(d.lists(), d.removed.data(), static_cast<std::uint32_t>(all.size()), d.touched.data(),
                         nullptr, 0, nullptr, d.stream);
     d.recompute_touched = true;
   }
   d.num_rays = 0;
-  views_.assign(poses.size(), ViewRecord{});
-  std::vector<std::uint32_t> ids(poses.size());
-  for (std::size_t v = 0; v < poses.size(); ++v) {
-    views_[v].pose = poses[v];
-    ids[v] = static_cast<std::uint32_t>(v);
-  }
+  std::vector<std::uint32_t> ids(num_views());
+  for (std::size_t v = 0; v < ids.size(); ++v) ids[v] = static_cast<std::uint32_t>(v);
   if (ids.empty()) {
     refresh();
   } else {
@@ -472,22 +347,7 @@ void CudaBackend::set_views(std::span<const ViewPose> poses) {
   d.set_views_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::uint32_t CudaBackend::add_view(const ViewPose& pose) {
-  require_setup("add_view");
-  if (views_.size() >= kCandidateViewId - 1) throw Error("cuda backend: too many views");
-  const auto id = static_cast<std::uint32_t>(views_.size());
-  views_.push_back({pose, false});
-  device_->profile.call_started("add_view");
-  add_rays({&id, 1});
-  ++device_->activations;
-  return id;
-}
-
-void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
-  require_setup("deactivate_views");
-  check_view_transition("cuda", "deactivate_views", ids, views_.size(), true,
-                        [&](std::uint32_t id) { return views_[id].active; });
-  if (ids.empty()) return;
+void CudaBackend::deactivate_rays(std::span<const std::uint32_t> ids) {
   const auto t0 = std::chrono::steady_clock::now();
   device_->profile.call_started("deactivate_views");
   remove_rays(ids);
@@ -496,16 +356,10 @@ void CudaBackend::deactivate_views(std::span<const std::uint32_t> ids) {
   device_->charge_update(t0);
 }
 
-void CudaBackend::move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
-  require_setup("move_views");
-  check_pose_count("cuda", "move_views", ids.size(), poses.size());
-  check_view_transition("cuda", "move_views", ids, views_.size(), true,
-                        [&](std::uint32_t id) { return views_[id].active; });
-  if (ids.empty()) return;
+void CudaBackend::move_rays(std::span<const std::uint32_t> ids) {
   const auto t0 = std::chrono::steady_clock::now();
   device_->profile.call_started("move_views");
   remove_rays(ids);
-  for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
   add_rays(ids);  // refreshes once for both changes
   device_->deactivations += ids.size();
   device_->activations += ids.size();
@@ -515,7 +369,7 @@ void CudaBackend::move_views(std::span<const std::uint32_t> ids, std::span<const
 void CudaBackend::remove_rays(std::span<const std::uint32_t> ids) {
   DeviceState& d = *device_;
   auto phase = d.profile.phase(d.stream, "removing rays");
-  std::vector<std::uint8_t> removed(views_.size(), 0);
+  std::vector<std::uint8_t> removed(num_views(), 0);
   for (std::uint32_t id : ids) removed[id] = 1;
   d.removed.upload_async(removed, d.stream, "views to deactivate");
   const auto num_views = static_cast<std::uint32_t>(removed.size());
@@ -528,32 +382,23 @@ void CudaBackend::remove_rays(std::span<const std::uint32_t> ids) {
   const std::uint32_t found = d.read_counter(0, "removing the views' rays");
   if (found <= d.view_rays.capacity()) {
     d.gains.reserve_discard(std::max<std::uint32_t>(found, 1), "ray gains");
-    if (found > 0) scene_.heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), found, d.gains.data(), d.stream);
+    if (found > 0) scene().heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), found, d.gains.data(), d.stream);
     launch_apply_ray_changes(d.view_rays.data(), d.gains.data(), found, -1.0f, d.touched.data(), d.count.data(),
                              d.h.data(), d.stream);
   } else {
     d.recompute_touched = true;  // more rays than the buffer held: h of every touched sample from its list
   }
-  for (std::uint32_t id : ids) views_[id].active = false;
 }
 
-void CudaBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
-  require_setup("activate_views");
-  check_pose_count("cuda", "activate_views", ids.size(), poses.size());
-  check_view_transition("cuda", "activate_views", ids, views_.size(), false,
-                        [&](std::uint32_t id) { return views_[id].active; });
+void CudaBackend::activate_rays(std::span<const std::uint32_t> ids) {
   const auto t0 = std::chrono::steady_clock::now();
   device_->profile.call_started("activate_views");
-  for (std::size_t k = 0; k < ids.size(); ++k) views_[ids[k]].pose = poses[k];
   add_rays(ids);
   device_->activations += ids.size();
   device_->charge_update(t0);
 }
 
-void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
-  require_setup("evaluate_candidates");
-  check_candidate_queries("cuda", queries, results.size(), views_.size(),
-                          [&](std::uint32_t id) { return views_[id].active; });
+void CudaBackend::evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   if (queries.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   device_->profile.call_started("evaluate_candidates");
@@ -589,7 +434,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
     for (const CandidateQuery& q : queries) {
       if (q.moving_view != kNoView) moving.push_back(q.moving_view);
     }
-    d.prepare_moving_views(std::move(moving), views_.size(), *scene_.heuristic);
+    d.prepare_moving_views(std::move(moving), num_views(), *scene().heuristic);
     rules.opened_by_moving = d.opened.data();
   }
   {
@@ -611,12 +456,12 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
       auto phase = d.profile.phase(d.stream, "pair terms of visible samples");
       if (g.num_queries > 0) {
         d.gains.reserve_discard(g.num_queries, "ray gains");
-        scene_.heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(), d.stream);
+        scene().heuristic->device_ray_gains(d.lists_view(), g.queries, g.num_queries, d.gains.data(), d.stream);
       }
       if (g.removal_index) {  // the moving views' rays: their pair terms give h without them
         d.removal_gains.reserve_discard(std::max<std::uint32_t>(g.num_removal, 1), "ray gains");
         if (g.num_removal > 0) {
-          scene_.heuristic->device_ray_gains(d.lists_view(), g.removal, g.num_removal, d.removal_gains.data(),
+          scene().heuristic->device_ray_gains(d.lists_view(), g.removal, g.num_removal, d.removal_gains.data(),
                                              d.stream);
         }
         removal.index = g.removal_index;
@@ -648,7 +493,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
                              cudaMemcpyDeviceToHost, d.stream),
              "reading candidate results");
   d.sync("searching orientations");
-  const OrientationGrid& grid = d.search->grid();
+  const OrientationGrid& grid = orientation_search().grid();
   for (std::size_t i = 0; i < k; ++i) {
     const OrientationResult& r = host_results[i];
     CandidateResult& out = results[i];
@@ -668,10 +513,7 @@ void CudaBackend::evaluate_candidates(std::span<const CandidateQuery> queries, s
   d.candidate_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double CudaBackend::removal_delta(std::uint32_t id) {
-  require_setup("removal_delta");
-  check_id(id, "removal_delta");
-  if (!views_[id].active) throw Error("cuda backend: removal_delta: view " + std::to_string(id) + " is not active");
+double CudaBackend::view_removal_delta(std::uint32_t id) {
   DeviceState& d = *device_;
   d.profile.call_started("removal_delta");
   d.view_rays.reserve_discard(d.scene->num_samples(), "the view's rays");
@@ -680,7 +522,7 @@ double CudaBackend::removal_delta(std::uint32_t id) {
   const std::uint32_t n = d.read_counter(0, "finding the view's rays");
   if (n == 0) return 0.0;
   d.gains.reserve_discard(n, "ray gains");
-  scene_.heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), n, d.gains.data(), d.stream);
+  scene().heuristic->device_ray_gains(d.lists_view(), d.view_rays.data(), n, d.gains.data(), d.stream);
   check_cuda(cudaMemsetAsync(d.sum.data(), 0, sizeof(long long), d.stream), "cudaMemsetAsync");
   launch_removal_delta(d.view_rays.data(), d.gains.data(), n, d.h.data(), d.count.data(), d.params, d.sum.data(),
                        d.stream);
@@ -708,7 +550,7 @@ EngineFigures CudaBackend::figures() const {
   const std::vector<float> h = d.h.download("reading h");
   const std::vector<std::uint32_t> counts = d.count.download("reading observation counts");
   EngineFigures f = compute_figures(h, counts, d.params);
-  for (const auto& v : views_) f.num_active_views += v.active;
+  for (std::uint32_t v = 0; v < num_views(); ++v) f.num_active_views += is_active(v);
   std::size_t rays = 0;
   for (std::uint32_t c : counts) rays += c;
   f.num_observation_rays = rays;
@@ -816,9 +658,9 @@ nlohmann::json CudaBackend::microbenchmark(const nlohmann::json& request) {
   DeviceState& d = *device_;
   const int repetitions = std::max(1, request.value("repetitions", 1));
   std::vector<DeviceCandidate> frusta, reach;
-  for (std::size_t v = 0; v < views_.size(); ++v) {
-    if (!views_[v].active) continue;
-    frusta.push_back(d.frustum_candidate(views_[v].pose, static_cast<std::uint32_t>(v), false));
+  for (std::uint32_t v = 0; v < num_views(); ++v) {
+    if (!is_active(v)) continue;
+    frusta.push_back(d.frustum_candidate(view(v), v, false));
     DeviceCandidate r = frusta.back();
     r.region = d.search_band;
     reach.push_back(r);
@@ -858,15 +700,18 @@ nlohmann::json CudaBackend::microbenchmark(const nlohmann::json& request) {
 
 }  // namespace reconplan::cuda
 
-/// `backend: auto` asks this before choosing: 1 if device `device` is usable, else 0 with the
-/// reason (NUL-terminated, truncated to `capacity`) in `reason`.
-extern "C" BOOST_SYMBOL_EXPORT int reconplan_cuda_device_usable(int device, char* reason, int capacity) {
-  const std::string why = reconplan::cuda::device_unusable_reason(device);
-  if (reason && capacity > 0) std::snprintf(reason, static_cast<std::size_t>(capacity), "%s", why.c_str());
-  return why.empty() ? 1 : 0;
-}
-
-#endif
-
 RECONPLAN_EXPORT_PLUGIN(reconplan::Backend, reconplan::cuda::CudaBackend, "cuda",
                         "Reconstructability engine on an NVIDIA GPU: SAH BVH visibility, device observation lists")
+
+#else  // built without nvcc
+
+namespace {
+[[noreturn]] void* create_without_cuda(const ParameterSet&) { throw DeviceError(kNoCudaMessage); }
+}  // namespace
+
+}  // namespace reconplan::cuda
+
+RECONPLAN_EXPORT_PLUGIN_FACTORY(reconplan::Backend, &reconplan::cuda::CudaBackend::schema,
+                                &reconplan::cuda::create_without_cuda, "cuda",
+                                "Reconstructability engine on an NVIDIA GPU (this build has no CUDA code)")
+#endif

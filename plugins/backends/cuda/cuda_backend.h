@@ -16,33 +16,22 @@
 #include <vector>
 
 #include "reconplan/config/parameters.h"
-#include "reconplan/engine/backend.h"
+#include "reconplan/engine/backend_base.h"
 
 namespace reconplan::cuda {
 
-struct DeviceState;  // everything on the device (cuda_backend.cpp), absent in builds without CUDA
+struct DeviceState;  // everything on the device (cuda_backend.cpp)
 
-class CudaBackend final : public Backend {
+/// Built only where nvcc was found; elsewhere the plugin loads and creating it explains how to get
+/// CUDA (cuda_backend.cpp).
+class CudaBackend final : public BackendBase {
  public:
   static ParameterSchema schema();
   explicit CudaBackend(const ParameterSet& params);
   ~CudaBackend() override;
 
-  void setup(const EngineScene& scene) override;
+  BackendSpecs specs() const override { return {"cuda", true, true}; }
   std::string description() const override;
-  bool prefers_wide_batches() const override { return true; }
-
-  void set_views(std::span<const ViewPose> views) override;
-  std::uint32_t add_view(const ViewPose& pose) override;
-  std::size_t num_views() const override { return views_.size(); }
-  ViewPose view(std::uint32_t id) const override;
-  bool is_active(std::uint32_t id) const override;
-  void deactivate_views(std::span<const std::uint32_t> ids) override;
-  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
-  void move_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
-
-  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
-  double removal_delta(std::uint32_t id) override;
 
   double objective() const override;
   EngineFigures figures() const override;
@@ -55,12 +44,14 @@ class CudaBackend final : public Backend {
   nlohmann::json microbenchmark(const nlohmann::json& request) override;
 
  private:
-  struct ViewRecord {
-    ViewPose pose;
-    bool active = false;
-  };
-  void require_setup(const char* what) const;
-  void check_id(std::uint32_t id, const char* what) const;
+  void prepare_scene(const EngineScene& scene) override;
+  void rebuild_views(std::size_t previous_views) override;
+  void activate_rays(std::span<const std::uint32_t> ids) override;
+  void deactivate_rays(std::span<const std::uint32_t> ids) override;
+  void move_rays(std::span<const std::uint32_t> ids) override;
+  void evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
+  double view_removal_delta(std::uint32_t id) override;
+
   /// Traces the views' frusta and adds their rays to the lists (views become active).
   void add_rays(std::span<const std::uint32_t> ids);
   /// Removes the views' rays from the lists, updating h incrementally (no refresh; views become
@@ -75,8 +66,6 @@ class CudaBackend final : public Backend {
   std::int64_t max_queries_;
   bool time_kernels_;
   std::unique_ptr<DeviceState> device_;
-  std::vector<ViewRecord> views_;
-  EngineScene scene_;
 };
 
 }  // namespace reconplan::cuda

@@ -1,8 +1,10 @@
 // cuda backend: error paths (run everywhere, no GPU needed) and parity with the cpu backend
 // (run where a usable device exists, skipped with the reason elsewhere): the same visible samples
 // per view (ties at the frustum edge, d_max or grazing occluders counted and reported), O within
-// 1e-4 relative, the same orientation choice within one histogram bin, and incremental updates
-// that agree with a rebuild.
+// 1e-4 relative, the same orientation choice within one histogram bin, and incremental updates,
+// moves and moving-view candidates that agree with the cpu backend's. What every backend must do
+// on its own (view table, argument checks, predictions against the changes they make) is the
+// contract suite's (tests/backends), which runs this backend too.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +13,6 @@
 
 #include <gtest/gtest.h>
 
-#include "cuda_backend.h"
 #include "reconplan/engine/backend.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/icosphere.h"
@@ -23,21 +24,27 @@
 #include "device_status.h"
 #endif
 
-extern "C" int reconplan_cuda_device_usable(int device, char* reason, int capacity);
-
 namespace reconplan::cuda {
 namespace {
 
-ParameterSet cuda_params(int device = 0) {
-  ParameterSet p = default_parameters(CudaBackend::schema(), "backend 'cuda'");
+/// The cuda backend on `device`, as the pipeline loads it (the plugin from the build tree).
+std::shared_ptr<Backend> make_cuda(PluginRegistry& registry, int device = 0) {
+  const PluginInfo* info = registry.find(PluginKind::Backend, "cuda");
+  if (!info) throw Error("the cuda tests need the cuda plugin built next to this test");
+  ParameterSet p = default_parameters(info->schema, "backend 'cuda'");
   p.set("device", std::int64_t{device}, SourceLocation{"test", 1, 1}, true);
-  return p;
+  return registry.create<Backend>("cuda", p);
 }
 
 /// Empty if a device is usable, else why not (the reason every GPU test skips with).
 std::string no_device_reason() {
-  char reason[512] = {0};
-  return reconplan_cuda_device_usable(0, reason, sizeof reason) ? std::string() : std::string(reason);
+  PluginRegistry registry = PluginRegistry::discover();
+  try {
+    make_cuda(registry);
+    return {};
+  } catch (const DeviceError& e) {
+    return e.what();
+  }
 }
 
 #define REQUIRE_DEVICE()                                                            \
@@ -48,8 +55,9 @@ std::string no_device_reason() {
 
 // ------------------------------------------------------------------------------------------------
 TEST(CudaErrors, AMissingDeviceIsOneDeviceErrorWithCauseAndFix) {
+  PluginRegistry registry = PluginRegistry::discover();
   try {
-    CudaBackend backend(cuda_params(63));
+    make_cuda(registry, 63);
     FAIL() << "constructing the cuda backend on device 63 should fail";
   } catch (const DeviceError& e) {
     const std::string m = e.what();
@@ -61,18 +69,6 @@ TEST(CudaErrors, AMissingDeviceIsOneDeviceErrorWithCauseAndFix) {
     const bool fix = m.find("backend.device") != std::string::npos || m.find("backend: cpu") != std::string::npos;
     EXPECT_TRUE(fix) << m;
   }
-}
-
-TEST(CudaErrors, UsabilityQueryExplainsWhyNot) {
-  char reason[512] = {0};
-  EXPECT_EQ(reconplan_cuda_device_usable(63, reason, sizeof reason), 0);
-  EXPECT_GT(std::string(reason).size(), 10u);
-  // A tiny buffer is truncated, never overrun.
-  char tiny[8];
-  std::fill(std::begin(tiny), std::end(tiny), 'x');
-  reconplan_cuda_device_usable(63, tiny, 4);
-  EXPECT_EQ(tiny[3], '\0');
-  EXPECT_EQ(tiny[4], 'x');
 }
 
 #if defined(RECONPLAN_WITH_CUDA)
@@ -165,7 +161,7 @@ struct Engines {
   PluginRegistry registry;
   std::shared_ptr<Heuristic> heuristic;
   std::shared_ptr<Backend> cpu;
-  std::unique_ptr<CudaBackend> cuda;
+  std::shared_ptr<Backend> cuda;
   EngineOptions options;
 };
 
@@ -190,7 +186,7 @@ std::unique_ptr<Engines> make_engines() {
   scene.options = e->options;
   e->cpu = e->registry.create<Backend>("cpu", default_parameters(c->schema, "backend 'cpu'"));
   e->cpu->setup(scene);
-  e->cuda = std::make_unique<CudaBackend>(cuda_params());
+  e->cuda = make_cuda(e->registry);
   e->cuda->setup(scene);
   return e;
 }
@@ -339,9 +335,9 @@ TEST(CudaParity, IncrementalUpdatesMatchARebuildAndTheirPredictions) {
   EXPECT_LT(e->cuda->objective(), incremental);
 }
 
-// move_views (one update for removal and addition) leaves the state that deactivating and then
-// activating leaves, and that a rebuild from the new poses gives.
-TEST(CudaParity, MoveViewsEqualDeactivatingThenActivating) {
+// move_views on the device (one update for removal and addition) leaves the state that
+// deactivating and then activating leaves on the cpu.
+TEST(CudaParity, MovesMatchTheCpuBackend) {
   REQUIRE_DEVICE();
   auto e = make_engines();
   auto views = network();
@@ -363,19 +359,10 @@ TEST(CudaParity, MoveViewsEqualDeactivatingThenActivating) {
   EXPECT_NE(e->cuda->objective(), before);
   EXPECT_LT(relative(e->cuda->objective(), e->cpu->objective()), 1e-4);
   EXPECT_EQ(e->cuda->observation_counts(), e->cpu->observation_counts());
-  for (std::size_t k = 0; k < ids.size(); ++k) EXPECT_EQ(e->cuda->view(ids[k]).position, poses[k].position);
-  const double moved = e->cuda->objective();
-  e->cuda->set_views(views);
-  EXPECT_LT(relative(moved, e->cuda->objective()), 1e-5);
-  // Only active views move.
-  const std::uint32_t one[] = {3};
-  e->cuda->deactivate_views(one);
-  EXPECT_THROW(e->cuda->move_views(one, {&views[3], 1}), Error);
 }
 
-// Moves judged in place (CandidateQuery::moving_view) equal the same candidates after
-// deactivating the view, on the device as on the cpu, and agree across the backends.
-TEST(CudaParity, MovingViewCandidatesEqualDeactivatingTheViewFirst) {
+// Moves judged in place (CandidateQuery::moving_view) agree across the backends.
+TEST(CudaParity, MovingViewCandidatesMatchTheCpuBackend) {
   REQUIRE_DEVICE();
   auto e = make_engines();
   const auto views = network();
@@ -392,27 +379,20 @@ TEST(CudaParity, MovingViewCandidatesEqualDeactivatingTheViewFirst) {
     c.moving_view = moving;
     q.push_back(c);
   }
-  std::vector<CandidateResult> gpu_in_place(q.size()), gpu_after(q.size()), cpu_in_place(q.size());
-  const double before = e->cuda->objective();
+  std::vector<CandidateResult> gpu_in_place(q.size()), cpu_in_place(q.size());
   e->cuda->evaluate_candidates(q, gpu_in_place);
   e->cpu->evaluate_candidates(q, cpu_in_place);
-  EXPECT_EQ(e->cuda->objective(), before);
-  const std::uint32_t ids[] = {moving};
-  e->cuda->deactivate_views(ids);
-  std::vector<CandidateQuery> plain = q;
-  for (CandidateQuery& c : plain) c.moving_view = kNoView;
-  e->cuda->evaluate_candidates(plain, gpu_after);
+  std::size_t compared = 0;
   for (std::size_t k = 0; k < q.size(); ++k) {
-    EXPECT_EQ(gpu_in_place[k].delta_objective, gpu_after[k].delta_objective) << "candidate " << k;
-    EXPECT_EQ(gpu_in_place[k].pose.yaw_deg, gpu_after[k].pose.yaw_deg) << "candidate " << k;
-    EXPECT_EQ(gpu_in_place[k].pose.pitch_deg, gpu_after[k].pose.pitch_deg) << "candidate " << k;
     if (gpu_in_place[k].pose.yaw_deg == cpu_in_place[k].pose.yaw_deg &&
         gpu_in_place[k].pose.pitch_deg == cpu_in_place[k].pose.pitch_deg) {
       EXPECT_LE(std::abs(gpu_in_place[k].delta_objective - cpu_in_place[k].delta_objective),
                 1e-4 * std::abs(cpu_in_place[k].delta_objective) + 10.0 * (2 + cpu_in_place[k].visible_samples / 500))
           << "candidate " << k;
+      ++compared;
     }
   }
+  EXPECT_GE(compared, q.size() / 2);  // most choose the same orientation: the comparison is not vacuous
 }
 
 TEST(CudaParity, ClosestHitsAgreeWithTheCpuBackend) {
