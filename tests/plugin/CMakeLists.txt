@@ -25,7 +25,8 @@ reconplan_add_test_plugin(reconplan_tour_unresolved test_plugins/unresolved.cpp)
 reconplan_add_test_plugin(reconplan_tour_throwing test_plugins/throwing_tour.cpp)
 reconplan_add_test_plugin(reconplan_tour_schema_throws test_plugins/schema_throws.cpp)
 
-reconplan_add_test(NAME plugin SOURCES plugin_loader_test.cpp plugin_kind_test.cpp plugin_boundary_test.cpp LIBS ${CMAKE_DL_LIBS})
+reconplan_add_test(NAME plugin SOURCES plugin_loader_test.cpp plugin_kind_test.cpp plugin_boundary_test.cpp
+                               plugin_abi_test.cpp LIBS ${CMAKE_DL_LIBS})
 get_property(_test_plugins GLOBAL PROPERTY RECONPLAN_TEST_PLUGIN_TARGETS)
 add_dependencies(test_plugin ${_test_plugins})
 target_compile_definitions(test_plugin PRIVATE RECONPLAN_TEST_PLUGIN_DIR="${RECONPLAN_TEST_PLUGIN_DIR}")

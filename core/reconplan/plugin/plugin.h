@@ -18,9 +18,11 @@
 
 namespace reconplan {
 
-/// Bumped whenever an interface in core/reconplan/{engine,optimize,tour,airspace} or this
-/// manifest changes incompatibly.
-inline constexpr int kPluginAbiVersion = 1;
+/// Bumped whenever the interface plugins are compiled against changes incompatibly; the test
+/// PluginAbi.VersionMovesWithTheInterfaceHeaders (tests/plugin/plugin_abi_test.cpp) fails when the
+/// interface headers change without it moving (record: plugin_abi.txt). 2: Backend's vtable
+/// (BackendSpecs, move_views pure) and BackendBase.
+inline constexpr int kPluginAbiVersion = 2;
 
 enum class PluginKind { Heuristic, Backend, Optimizer, Tour };
 const char* plugin_kind_name(PluginKind kind);     ///< "heuristic", "backend", "optimizer", "tour"
