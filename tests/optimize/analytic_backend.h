@@ -28,8 +28,9 @@ class AnalyticBackend final : public BackendBase {
       : samples_(std::move(samples)), d_max_(d_max), scale_(scale), params_(params) {
     accept_calls_without_setup();
   }
-  /// Takes its samples, d_max and objective from the scene given to setup(), as a plugin does.
-  AnalyticBackend() = default;
+  /// Takes its samples, d_max and objective from the scene given to setup(), as a plugin does; pairs
+  /// weigh less (scale 0.5) so that a few views do not saturate every sample they see.
+  AnalyticBackend() : scale_(0.5) {}
 
   /// Samples on a regular grid of the plane z = 0 (normals up), spacing `step`, in [0, size]².
   static SampleSet ground_grid(double size, double step) {
@@ -65,7 +66,9 @@ class AnalyticBackend final : public BackendBase {
   }
   EngineFigures figures() const override {
     refresh();
-    return compute_figures(sample_values(), observation_counts(), params_);
+    EngineFigures f = compute_figures(sample_values(), observation_counts(), params_);
+    for (std::uint32_t v = 0; v < num_views(); ++v) f.num_active_views += is_active(v);
+    return f;
   }
   std::vector<float> sample_values() const override {
     refresh();
@@ -185,8 +188,8 @@ class AnalyticBackend final : public BackendBase {
   }
 
   SampleSet samples_;
-  double d_max_;
-  double scale_;
+  double d_max_ = 0.0;
+  double scale_ = 6.0;
   ObjectiveParams params_;
   std::uint32_t excluded_ = kNoView;  ///< a view left out of refresh() (removal_delta)
   std::uint64_t batches_ = 0;

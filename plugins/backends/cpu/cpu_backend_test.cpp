@@ -1,5 +1,7 @@
-// cpu backend: visibility against brute-force segment tests, incremental state against full
-// recomputation, and the ΔO the backend predicts against the change it then makes.
+// cpu backend: visibility against brute-force segment tests, its statistics and its observation
+// memory. What every backend promises (incremental state against a rebuild, predicted ΔO against
+// the change made, moving-view candidates, argument checks) is the contract suite's
+// (tests/backends), which runs this backend.
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -171,149 +173,19 @@ TEST(CpuBackend, ClosestHitsOnTheProxy) {
 
 // Random sequences of add / remove / move: the incremental state equals a full rebuild, and the
 // predicted ΔO of candidates and removals equals the change actually made.
-TEST(CpuBackend, IncrementalStateEqualsFullRecomputation) {
-  const Camera camera;
-  EngineOptions options;
-  auto e = make_engine(testing::town(), 3.0, 35.0, options, camera);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> xy(-18, 18), z(12, 30), yaw(0, 360), pitch(-90, -30);
-  auto random_pose = [&] { return pose(xy(rng), xy(rng), z(rng), yaw(rng), pitch(rng)); };
-  std::vector<ViewPose> initial;
-  for (int i = 0; i < 6; ++i) initial.push_back(random_pose());
-  Backend& b = *e->backend;
-  b.set_views(initial);
-  ASSERT_NEAR(b.objective(), b.figures().objective, 1e-6 * b.objective());
-
-  auto check_against_rebuild = [&] {
-    std::vector<ViewPose> active;
-    for (std::uint32_t id = 0; id < b.num_views(); ++id) {
-      if (b.is_active(id)) active.push_back(b.view(id));
-    }
-    auto fresh = testing::make_backend(*e, options, camera);
-    fresh->set_views(active);
-    EXPECT_NEAR(b.objective(), fresh->objective(), 1e-4 * std::max(1.0, fresh->objective()));
-    EXPECT_NEAR(b.objective(), b.figures().objective, 1e-5 * std::max(1.0, b.objective()));
-    EXPECT_EQ(b.observation_counts(), fresh->observation_counts());
-    const auto h = b.sample_values(), hf = fresh->sample_values();
-    for (std::size_t s = 0; s < h.size(); ++s) ASSERT_NEAR(h[s], hf[s], 1e-4) << "sample " << s;
-    EXPECT_EQ(b.figures().num_unseen, fresh->figures().num_unseen);
-  };
-
-  int moves = 0, removals = 0, additions = 0;
-  for (int step = 0; step < 24; ++step) {
-    const int op = static_cast<int>(rng() % 3);
-    std::vector<std::uint32_t> active, inactive;
-    for (std::uint32_t id = 0; id < b.num_views(); ++id) (b.is_active(id) ? active : inactive).push_back(id);
-    if (op == 0 || active.empty()) {  // add
-      const ViewPose p = random_pose();
-      CandidateQuery q{p.position, false, p.yaw_deg, p.pitch_deg};
-      CandidateResult r;
-      b.evaluate_candidates({&q, 1}, {&r, 1});
-      const double before = b.objective();
-      b.add_view(p);
-      EXPECT_NEAR(b.objective() - before, r.delta_objective, 1e-3 * std::max(1.0, std::abs(r.delta_objective)));
-      ++additions;
-    } else if (op == 1 || inactive.empty()) {  // remove
-      const std::uint32_t id = active[rng() % active.size()];
-      const double predicted = b.removal_delta(id), before = b.objective();
-      const std::uint32_t ids[] = {id};
-      b.deactivate_views(ids);
-      EXPECT_NEAR(b.objective() - before, predicted, 1e-3 * std::max(1.0, std::abs(predicted)));
-      ++removals;
-    } else {  // move an inactive view to a searched orientation
-      const std::uint32_t id = inactive[rng() % inactive.size()];
-      CandidateQuery q;
-      q.position = random_pose().position;
-      CandidateResult r;
-      b.evaluate_candidates({&q, 1}, {&r, 1});
-      EXPECT_GE(r.pose.pitch_deg, options.min_pitch_deg);
-      EXPECT_LE(r.pose.pitch_deg, options.max_pitch_deg);
-      const double before = b.objective();
-      const std::uint32_t ids[] = {id};
-      b.activate_views(ids, {&r.pose, 1});
-      EXPECT_NEAR(b.objective() - before, r.delta_objective, 1e-3 * std::max(1.0, std::abs(r.delta_objective)));
-      ++moves;
-    }
-    if (step % 6 == 5) check_against_rebuild();
-  }
-  EXPECT_GT(moves + removals + additions, 20);
-  check_against_rebuild();
-}
-
-TEST(CpuBackend, CandidatesAreIndependentAndBatchedLikeSingle) {
+TEST(CpuBackend, StatisticsCountCandidatesAndRays) {
   auto e = make_engine(testing::town(), 2.0, 35.0);
   Backend& b = *e->backend;
   b.set_views(std::vector<ViewPose>{pose(0, 0, 25, 0, -90), pose(-10, 0, 20, 90, -45)});
-  std::vector<CandidateQuery> queries;
-  for (int i = 0; i < 5; ++i) {
-    CandidateQuery q;
-    q.position = Vec3d(-15 + 7 * i, 5, 18);
-    queries.push_back(q);
-  }
-  std::vector<CandidateResult> batch(queries.size());
-  const double before = b.objective();
-  b.evaluate_candidates(queries, batch);
-  EXPECT_EQ(b.objective(), before);
-  for (std::size_t i = 0; i < queries.size(); ++i) {
-    CandidateResult one;
-    b.evaluate_candidates({&queries[i], 1}, {&one, 1});
-    EXPECT_EQ(one.delta_objective, batch[i].delta_objective);
-    EXPECT_EQ(one.pose.yaw_deg, batch[i].pose.yaw_deg);
-    EXPECT_LE(batch[i].delta_objective, 0.0);
-  }
+  std::vector<CandidateQuery> queries(5);
+  for (int i = 0; i < 5; ++i) queries[i].position = Vec3d(-15 + 7 * i, 5, 18);
+  std::vector<CandidateResult> results(queries.size());
+  b.evaluate_candidates(queries, results);
+  b.evaluate_candidates(queries, results);
   const auto stats = b.statistics();
-  EXPECT_GE(stats["candidates_evaluated"].get<std::uint64_t>(), 10u);
+  EXPECT_EQ(stats["candidates_evaluated"].get<std::uint64_t>(), 10u);
   EXPECT_GT(stats["rays_cast"].get<std::uint64_t>(), 0u);
-}
-
-// A candidate naming a moving view is judged in place exactly as after deactivating that view,
-// and the state stays untouched.
-TEST(CpuBackend, MovingViewCandidatesEqualDeactivatingTheViewFirst) {
-  auto e = make_engine(testing::town(), 2.0, 35.0);
-  Backend& b = *e->backend;
-  std::vector<ViewPose> views;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) views.push_back(pose(-12 + 12 * i, -12 + 12 * j, 24, 30.0 * (i + j), -70));
-  b.set_views(views);
-  const std::uint32_t moving = 4;  // the centre view: its samples are seen by its neighbours too
-  std::vector<CandidateQuery> queries;
-  for (int k = 0; k < 6; ++k) {
-    CandidateQuery q;
-    q.position = views[moving].position + Vec3d(3.0 * (k % 3) - 3.0, 2.0 * (k / 3), 1.5 * k - 2.0);
-    q.search_orientation = k % 2 == 0;
-    q.yaw_deg = 40.0 * k;
-    q.pitch_deg = -60.0;
-    q.moving_view = moving;
-    queries.push_back(q);
-  }
-  queries[5].position = views[moving].position;  // staying put: ΔO of the view's own pose
-  queries[5].yaw_deg = views[moving].yaw_deg;
-  queries[5].pitch_deg = views[moving].pitch_deg;
-  const double before = b.objective();
-  std::vector<CandidateResult> in_place(queries.size()), after(queries.size());
-  b.evaluate_candidates(queries, in_place);
-  EXPECT_EQ(b.objective(), before);
-  EXPECT_TRUE(b.is_active(moving));
-
-  const std::uint32_t ids[] = {moving};
-  const double removal = b.removal_delta(moving);
-  b.deactivate_views(ids);
-  EXPECT_NEAR(b.objective() - before, removal, 1e-6 * before);
-  std::vector<CandidateQuery> plain = queries;
-  for (CandidateQuery& q : plain) q.moving_view = kNoView;
-  b.evaluate_candidates(plain, after);
-  for (std::size_t k = 0; k < queries.size(); ++k) {
-    EXPECT_EQ(in_place[k].delta_objective, after[k].delta_objective) << "candidate " << k;
-    EXPECT_EQ(in_place[k].pose.yaw_deg, after[k].pose.yaw_deg) << "candidate " << k;
-    EXPECT_EQ(in_place[k].pose.pitch_deg, after[k].pose.pitch_deg) << "candidate " << k;
-  }
-  // Staying put undoes the removal: its ΔO is minus the removal's.
-  EXPECT_NEAR(in_place[5].delta_objective, -removal, 1e-6 * before);
-  EXPECT_LT(in_place[5].delta_objective, 0.0);
-
-  // A moving view that is not active is a caller error.
-  std::vector<CandidateResult> one(1);
-  EXPECT_THROW(b.evaluate_candidates({&queries[0], 1}, one), Error);
+  EXPECT_EQ(stats["activations"].get<std::uint64_t>(), 0u);  // set_views rebuilds, it activates nothing
 }
 
 TEST(CpuBackend, ObservationMemoryStaysWithinSixteenBytesPerRay) {
@@ -344,31 +216,6 @@ TEST(CpuBackend, ObservationMemoryStaysWithinSixteenBytesPerRay) {
   const EngineFigures g = e->backend->figures();
   EXPECT_LT(double(g.observation_bytes) / g.num_observation_rays, spare_bound() * 1.06);
   EXPECT_LE(double(g.observation_bytes) / g.num_observation_rays, 16.0);
-}
-
-TEST(CpuBackend, BadCallsGiveClearErrors) {
-  auto e = make_engine(testing::town(), 1.0, 40.0);
-  Backend& b = *e->backend;
-  b.set_views(std::vector<ViewPose>{pose(0, 0, 25, 0, -90)});
-  const std::uint32_t missing[] = {5}, first[] = {0};
-  EXPECT_THROW(b.deactivate_views(missing), Error);
-  EXPECT_THROW(b.activate_views(first, std::vector<ViewPose>{pose(0, 0, 20, 0, -90)}), Error);  // already active
-  const std::uint32_t twice[] = {0, 0};
-  try {
-    b.deactivate_views(twice);
-    ADD_FAILURE() << "a view named twice was accepted";
-  } catch (const Error& err) {
-    EXPECT_NE(std::string(err.what()).find("view 0 is named twice"), std::string::npos) << err.what();
-  }
-  EXPECT_TRUE(b.is_active(0));  // a rejected call changes nothing
-  EXPECT_THROW(b.move_views(first, std::vector<ViewPose>{}), Error);  // no pose for the view
-  CandidateQuery q;
-  q.position = Vec3d(std::nan(""), 0, 0);
-  CandidateResult r;
-  EXPECT_THROW(b.evaluate_candidates({&q, 1}, {&r, 1}), Error);
-  EngineOptions bad;
-  bad.fov_margin_deg = 200;
-  EXPECT_THROW(testing::make_backend(*e, bad, Camera{}), ConfigError);
 }
 
 }  // namespace
