@@ -18,9 +18,11 @@
 
 namespace reconplan {
 
-/// Bumped whenever an interface in core/reconplan/{engine,optimize,tour,airspace} or this
-/// manifest changes incompatibly.
-inline constexpr int kPluginAbiVersion = 1;
+/// Bumped whenever the interface plugins are compiled against changes incompatibly; the test
+/// PluginAbi.VersionMovesWithTheInterfaceHeaders (tests/plugin/plugin_abi_test.cpp) fails when the
+/// interface headers change without it moving (record: plugin_abi.txt). 2: Backend's vtable
+/// (BackendSpecs, move_views pure) and BackendBase.
+inline constexpr int kPluginAbiVersion = 2;
 
 enum class PluginKind { Heuristic, Backend, Optimizer, Tour };
 const char* plugin_kind_name(PluginKind kind);     ///< "heuristic", "backend", "optimizer", "tour"
@@ -60,10 +62,15 @@ inline constexpr const char* kPluginEntrySymbol = "reconplan_plugin_entry";
     return static_cast<void*>(static_cast<Interface*>(new Class(params)));                        \
   }                                                                                               \
   }                                                                                               \
+  RECONPLAN_EXPORT_PLUGIN_FACTORY(Interface, &Class::schema, &reconplan_plugin_create_, Name, Summary)
+
+/// The entry point of a plugin whose objects are made by `Create` (void* (const ParameterSet&)),
+/// e.g. one that can only explain why it cannot run in this build.
+#define RECONPLAN_EXPORT_PLUGIN_FACTORY(Interface, Schema, Create, Name, Summary)                  \
   extern "C" BOOST_SYMBOL_EXPORT const ::reconplan::PluginManifest* reconplan_plugin_entry() {    \
     static const ::reconplan::PluginManifest manifest{                                            \
         ::reconplan::kPluginAbiVersion,                                                           \
         ::reconplan::plugin_kind_name(::reconplan::PluginKindOf<Interface>::value), Name, Summary, \
-        &Class::schema, &reconplan_plugin_create_};                                               \
+        Schema, Create};                                                                          \
     return &manifest;                                                                             \
   }

@@ -1,4 +1,4 @@
-// Backend plugin `cpu`: the reconstructability engine with Embree 3 and TBB.
+// Backend plugin `cpu`: the reconstructability engine with Embree 3 and TBB (parameters in schema()).
 #include "cpu_backend.h"
 
 #include <algorithm>
@@ -70,58 +70,14 @@ CpuBackend::CpuBackend(const ParameterSet& params) {
 
 CpuBackend::~CpuBackend() = default;
 
-void CpuBackend::require_setup(const char* what) const {
-  if (!ready_) throw Error(std::string("cpu backend: ") + what + " called before setup() (a caller bug)");
-}
-
-void CpuBackend::check_id(std::uint32_t id, const char* what) const {
-  if (id >= views_.size()) {
-    throw Error(std::string("cpu backend: ") + what + ": view id " + std::to_string(id) + " does not exist (" +
-                std::to_string(views_.size()) + " views)");
-  }
-}
-
-void CpuBackend::setup(const EngineScene& scene) {
-  if (!scene.proxy || !scene.samples || !scene.heuristic) {
-    throw Error("cpu backend: setup() needs a proxy, samples and a heuristic (a caller bug)");
-  }
+void CpuBackend::prepare_scene(const EngineScene& scene) {
   const SampleSet& samples = *scene.samples;
-  if (samples.normals.size() != samples.size()) {
-    throw InputError("cpu backend: " + std::to_string(samples.size()) + " samples but " +
-                     std::to_string(samples.normals.size()) + " normals");
-  }
-  if (samples.size() >= 0xFFFFFFF0u) throw InputError("cpu backend: more than 4 billion samples");
-  scene.camera.check();
-  const EngineOptions& o = scene.options;
-  if (!(o.max_observation_angle_deg > 0.0 && o.max_observation_angle_deg <= 90.0)) {
-    throw ConfigError("engine.max_observation_angle_deg = " + std::to_string(o.max_observation_angle_deg) +
-                      " must lie in (0, 90]");
-  }
-  if (!(o.objective.h_max > 0.0f) || !(o.objective.lambda >= 0.0f)) {
-    throw ConfigError("engine.h_max must be > 0 and engine.lambda >= 0");
-  }
-  if (o.threads < 0) throw ConfigError("engine.threads must be >= 0 (0 = all hardware threads)");
-  scene_ = scene;
-  objective_params_ = o.objective;
-  max_distance_ = static_cast<float>(scene.heuristic->max_distance_m());
-  if (!(max_distance_ > 0.0f)) throw ConfigError("heuristic: d_max must be positive");
-  cos_max_observation_ = static_cast<float>(std::cos(o.max_observation_angle_deg * kDeg));
-  frustum_ = frustum_shape(scene.camera, o.fov_margin_deg);
-  half_diagonal_rad_ = frustum_half_diagonal_rad(frustum_);
-
-  OrientationSearchSettings search;
-  search.frustum = frustum_;
-  search.min_pitch_deg = o.min_pitch_deg;
-  search.max_pitch_deg = o.max_pitch_deg;
-  search.resolution_deg = o.orientation_resolution_deg;
-  search.subdivisions = o.histogram_subdivisions;
-  search_ = std::make_unique<OrientationSearch>(search);
-
-  arena_ = o.threads > 0 ? std::make_unique<tbb::task_arena>(o.threads) : std::make_unique<tbb::task_arena>();
+  objective_params_ = scene.options.objective;
+  const int threads = scene.options.threads;
+  arena_ = threads > 0 ? std::make_unique<tbb::task_arena>(threads) : std::make_unique<tbb::task_arena>();
   arena_->execute([&] {
-    validate_mesh(*scene.proxy, "proxy mesh");
     embree_ = std::make_unique<EmbreeScene>(*scene.proxy);
-    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, max_distance_ / 10.0);
+    const double cell = cell_size_m_ > 0.0 ? cell_size_m_ : std::max(1.0, limits().max_distance_m / 10.0);
     grid_ = std::make_unique<SampleGrid>(samples.positions, static_cast<float>(cell));
   });
 
@@ -133,17 +89,12 @@ void CpuBackend::setup(const EngineScene& scene) {
     const std::uint32_t s = external_of_[k];
     const Vec3f& p = samples.positions[s];
     const Vec3f& nn = samples.normals[s];
-    if (!p.allFinite() || !nn.allFinite() || std::abs(nn.norm() - 1.0f) > 1e-3f) {
-      throw InputError("cpu backend: sample " + std::to_string(s) + " has a non-finite position or a normal that is not unit");
-    }
     px_[k] = p.x(), py_[k] = p.y(), pz_[k] = p.z();
     nx_[k] = nn.x(), ny_[k] = nn.y(), nz_[k] = nn.z();
     cell_of_[k] = grid_->cell_of_sorted(k);
   }
-  ready_ = true;
-  set_views({});
   spdlog::debug("cpu backend: {} samples in {} cells of {:.2f} m, d_max {:.1f} m", n, grid_->num_cells(),
-                grid_->cell_size(), max_distance_);
+                grid_->cell_size(), limits().max_distance_m);
 }
 
 std::string CpuBackend::description() const {
@@ -155,18 +106,16 @@ std::string CpuBackend::description() const {
 CpuBackend::Filter CpuBackend::frustum_filter(const ViewPose& pose) const {
   Filter f;
   f.centre = pose.position.cast<float>();
-  f.shape = Filter::Shape::Frustum;
-  f.rotation = camera_rotation(pose);
-  for (int a = 0; a < 3; ++a) f.axis[a] = f.rotation.forward[a];
-  f.cos_cone = static_cast<float>(std::cos(half_diagonal_rad_));
+  f.region = frustum_region(pose);
+  const CameraRotation& rot = f.region.rotation;
   // Outward plane normals in camera coordinates (x right, y down, z forward), mapped to the world
   // by the transposed rotation: n_world = n.x·right + n.y·down + n.z·forward.
-  const float tw = frustum_.tan_half_width, th = frustum_.tan_half_height;
+  const float tw = limits().frustum.tan_half_width, th = limits().frustum.tan_half_height;
   const float camera_normals[5][3] = {{1, 0, -tw}, {-1, 0, -tw}, {0, 1, -th}, {0, -1, -th}, {0, 0, -1}};
   for (int i = 0; i < 5; ++i) {
     for (int a = 0; a < 3; ++a) {
-      f.planes[i][a] = camera_normals[i][0] * f.rotation.right[a] + camera_normals[i][1] * f.rotation.down[a] +
-                       camera_normals[i][2] * f.rotation.forward[a];
+      f.planes[i][a] = camera_normals[i][0] * rot.right[a] + camera_normals[i][1] * rot.down[a] +
+                       camera_normals[i][2] * rot.forward[a];
     }
   }
   return f;
@@ -187,26 +136,12 @@ bool CpuBackend::cell_outside_frustum(const Filter& f, std::uint32_t cell) const
 
 std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vector<RTCRay>* rays_out) const {
   std::vector<std::uint32_t> cells;
-  grid_->cells_in_ball(f.centre, max_distance_, cells);
-  // Cell culling: a cell can only hold visible samples if its bounding sphere meets the cone.
-  const bool cone_cull = f.shape != Filter::Shape::ElevationBand && f.cos_cone > -1.0f;
-  const double cone_angle = std::acos(std::clamp(double(f.cos_cone), -1.0, 1.0));
+  grid_->cells_in_ball(f.centre, limits().max_distance_m, cells);
   std::vector<std::uint32_t> kept;
   kept.reserve(cells.size());
   for (std::uint32_t c : cells) {
     if (f.only_open && open_in_cell_[c] == 0 && !(f.moving && f.moving->opens_cell[c])) continue;
-    if (f.shape == Filter::Shape::Frustum) {
-      if (cell_outside_frustum(f, c)) continue;
-    } else if (cone_cull) {
-      const Box3f& box = grid_->cell_box(c);
-      const Vec3f d = box.center() - f.centre;
-      const double dist = d.norm(), radius = 0.5 * box.diagonal().norm();
-      if (dist > radius) {
-        const double cosang = (d.x() * f.axis[0] + d.y() * f.axis[1] + d.z() * f.axis[2]) / dist;
-        const double ang = std::acos(std::clamp(cosang, -1.0, 1.0));
-        if (ang - std::asin(std::min(1.0, radius / dist)) > cone_angle) continue;
-      }
-    }
+    if (f.region.use_frustum && cell_outside_frustum(f, c)) continue;
     kept.push_back(c);
   }
   // Chunks of consecutive cells with about kChunkSamples samples each.
@@ -221,7 +156,6 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
   std::vector<std::vector<std::uint32_t>> found(num_chunks);
   std::vector<std::vector<RTCRay>> found_rays(rays_out ? num_chunks : 0);
   std::atomic<std::uint64_t> cast{0};
-  const float r2 = max_distance_ * max_distance_;
   const float eps = static_cast<float>(ray_epsilon_m_);
   const float centre[3] = {f.centre.x(), f.centre.y(), f.centre.z()};
   const bool open_only = f.only_open;
@@ -237,30 +171,15 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
       for (std::uint32_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
         const std::uint32_t c = kept[i];
         for (std::uint32_t s = grid_->cell_begin(c); s < grid_->cell_end(c); ++s) {
-          if (open_only && !(h_[s] < h_max)) {
+          if (open_only && !sample_is_open(h_[s], h_max)) {
             // Saturated, unless only the moving view keeps it there (the state without it decides).
             const float* without = moving ? moving->find(s) : nullptr;
-            if (!without || !(*without < h_max)) continue;
+            if (!without || !sample_is_open(*without, h_max)) continue;
           }
-          const float vx = px_[s] - centre[0], vy = py_[s] - centre[1], vz = pz_[s] - centre[2];
-          const float d2 = vx * vx + vy * vy + vz * vz;
-          if (d2 > r2 || d2 <= 0.0f) continue;
-          const float d = std::sqrt(d2);
-          // Facing: the angle between the normal and the direction to the camera is small enough.
-          if (-(nx_[s] * vx + ny_[s] * vy + nz_[s] * vz) <= cos_max_observation_ * d) continue;
-          switch (f.shape) {
-            case Filter::Shape::Frustum: {
-              float cx, cy, cz;
-              f.rotation.apply(vx, vy, vz, &cx, &cy, &cz);
-              if (!in_frustum(cx, cy, cz, frustum_)) continue;
-              break;
-            }
-            case Filter::Shape::Cone:
-              if (vx * f.axis[0] + vy * f.axis[1] + vz * f.axis[2] < f.cos_cone * d) continue;
-              break;
-            case Filter::Shape::ElevationBand:
-              if (vz < f.min_uz * d || vz > f.max_uz * d) continue;
-              break;
+          float dist;
+          if (!passes_visibility_tests(px_[s] - centre[0], py_[s] - centre[1], pz_[s] - centre[2], nx_[s], ny_[s],
+                                       nz_[s], limits(), f.region, dist)) {
+            continue;
           }
           const float p[3] = {px_[s], py_[s], pz_[s]};
           RTCRay ray;
@@ -331,7 +250,7 @@ std::vector<float> CpuBackend::h_changes(std::span<const std::uint32_t> samples,
   std::vector<RayGainQuery> queries(samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) queries[k] = RayGainQuery{samples[k], rays[k]};
   std::vector<float> delta(samples.size());
-  if (!queries.empty()) scene_.heuristic->ray_gains(store_.view(), queries, delta);
+  if (!queries.empty()) scene().heuristic->ray_gains(store_.view(), queries, delta);
   return delta;
 }
 
@@ -353,12 +272,13 @@ void CpuBackend::apply_h_changes(std::span<const std::uint32_t> samples, std::sp
   objective_ += delta;
 }
 
-void CpuBackend::set_views(std::span<const ViewPose> poses) {
-  require_setup("set_views");
+void CpuBackend::rebuild_views(std::size_t) {
   const auto t0 = now_ns();
+  std::vector<ViewPose> poses(num_views());
+  for (std::uint32_t v = 0; v < poses.size(); ++v) poses[v] = view(v);
   const std::size_t n = px_.size();
   // The old views' lists go before the new ones are gathered: a city-size plan holds one set.
-  views_.clear();
+  std::vector<std::vector<std::uint32_t>>().swap(view_samples_);
   store_.release();
   std::vector<std::vector<std::uint32_t>> samples_of_view(poses.size());
   Progress progress("cpu backend: visibility of the views", poses.size());  // minutes on a district
@@ -376,15 +296,9 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
       return observation_rays(poses[v].position, samples_of_view[v], static_cast<std::uint32_t>(v));
     });
     h_.assign(n, 0.0f);
-    scene_.heuristic->sample_values(store_.view(), {}, h_);
+    scene().heuristic->sample_values(store_.view(), {}, h_);
   });
-  views_.clear();
-  views_.resize(poses.size());
-  for (std::size_t v = 0; v < poses.size(); ++v) {
-    views_[v].pose = poses[v];
-    views_[v].active = true;
-    views_[v].samples = std::move(samples_of_view[v]);
-  }
+  view_samples_ = std::move(samples_of_view);
   objective_ = 0.0;
   num_unseen_ = 0;
   num_open_ = 0;
@@ -398,28 +312,8 @@ void CpuBackend::set_views(std::span<const ViewPose> poses) {
   build_ns_ += now_ns() - t0;
 }
 
-std::uint32_t CpuBackend::add_view(const ViewPose& pose) {
-  require_setup("add_view");
-  if (views_.size() >= kCandidateView - 1) throw Error("cpu backend: too many views");
-  const auto id = static_cast<std::uint32_t>(views_.size());
-  views_.emplace_back();
-  activate_one(id, pose);
-  return id;
-}
-
-ViewPose CpuBackend::view(std::uint32_t id) const {
-  check_id(id, "view");
-  return views_[id].pose;
-}
-
-bool CpuBackend::is_active(std::uint32_t id) const {
-  check_id(id, "is_active");
-  return views_[id].active;
-}
-
 void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
   const auto t0 = now_ns();
-  ViewRecord& view = views_[id];
   arena_->execute([&] {
     std::vector<std::uint32_t> samples = gather_visible(frustum_filter(pose));
     const std::vector<ObservationRay> rays = observation_rays(pose.position, samples, id);
@@ -428,10 +322,8 @@ void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
     for (std::uint32_t s : samples) num_unseen_ -= store_.count(s) == 0;
     store_.add(samples, rays);
     apply_h_changes(samples, delta_h, 1.0f, old_cost);
-    view.samples = std::move(samples);
+    view_samples_[id] = std::move(samples);
   });
-  view.pose = pose;
-  view.active = true;
   moving_cache_.clear();
   ++activations_;
   update_ns_ += now_ns() - t0;
@@ -439,40 +331,33 @@ void CpuBackend::activate_one(std::uint32_t id, const ViewPose& pose) {
 
 void CpuBackend::deactivate_one(std::uint32_t id) {
   const auto t0 = now_ns();
-  ViewRecord& view = views_[id];
+  std::vector<std::uint32_t>& samples = view_samples_[id];
   arena_->execute([&] {
-    const std::vector<double> old_cost = costs(view.samples);
-    const std::vector<float> delta_h = h_changes(view.samples, store_.rays_of(view.samples, id));
-    store_.remove(view.samples, id);
-    for (std::uint32_t s : view.samples) num_unseen_ += store_.count(s) == 0;
-    apply_h_changes(view.samples, delta_h, -1.0f, old_cost);
+    const std::vector<double> old_cost = costs(samples);
+    const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
+    store_.remove(samples, id);
+    for (std::uint32_t s : samples) num_unseen_ += store_.count(s) == 0;
+    apply_h_changes(samples, delta_h, -1.0f, old_cost);
   });
-  std::vector<std::uint32_t>().swap(view.samples);
-  view.active = false;
+  std::vector<std::uint32_t>().swap(samples);
   moving_cache_.clear();
   ++deactivations_;
   update_ns_ += now_ns() - t0;
 }
 
-void CpuBackend::deactivate_views(std::span<const std::uint32_t> ids) {
-  require_setup("deactivate_views");
-  check_view_transition("cpu", "deactivate_views", ids, views_.size(), true,
-                        [&](std::uint32_t id) { return views_[id].active; });
+void CpuBackend::deactivate_rays(std::span<const std::uint32_t> ids) {
   for (std::uint32_t id : ids) deactivate_one(id);
 }
 
-void CpuBackend::activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) {
-  require_setup("activate_views");
-  check_pose_count("cpu", "activate_views", ids.size(), poses.size());
-  check_view_transition("cpu", "activate_views", ids, views_.size(), false,
-                        [&](std::uint32_t id) { return views_[id].active; });
-  for (std::size_t k = 0; k < ids.size(); ++k) activate_one(ids[k], poses[k]);
+void CpuBackend::activate_rays(std::span<const std::uint32_t> ids) {
+  view_samples_.resize(num_views());
+  for (std::uint32_t id : ids) activate_one(id, view(id));
 }
 
 CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   MovingView m;
   m.id = id;
-  const std::vector<std::uint32_t>& samples = views_[id].samples;
+  const std::vector<std::uint32_t>& samples = view_samples_[id];
   const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
   if (!std::is_sorted(samples.begin(), samples.end()))  // MovingView::find searches them
     throw Error("cpu backend: view " + std::to_string(id) + "'s samples are not in ascending order (a bug)");
@@ -482,33 +367,22 @@ CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   const float h_max = objective_params_.h_max;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::uint32_t s = samples[k];
-    m.h_without[k] = h_after_change(h_[s], -1.0f * delta_h[k], store_.count(s) - 1);  // as deactivate_one
-    if (m.h_without[k] < h_max) m.opens_cell[cell_of_[s]] = 1;
+    m.h_without[k] = state_without_view(h_[s], store_.count(s), delta_h[k]).h;  // as deactivate_one
+    if (sample_is_open(m.h_without[k], h_max)) m.opens_cell[cell_of_[s]] = 1;
   }
   return m;
 }
 
 CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingView* moving) const {
-  Filter f;
-  f.centre = q.position.cast<float>();
-  f.only_open = true;
-  f.moving = moving;
   ViewPose fixed;
   fixed.position = q.position;
   fixed.yaw_deg = q.yaw_deg;
   fixed.pitch_deg = q.pitch_deg;
-  if (q.search_orientation) {
-    // Only directions that some frustum within the pitch range can contain.
-    const double lo = (scene_.options.min_pitch_deg * kDeg) - half_diagonal_rad_;
-    const double hi = (scene_.options.max_pitch_deg * kDeg) + half_diagonal_rad_;
-    f.shape = Filter::Shape::ElevationBand;
-    f.min_uz = lo <= -std::numbers::pi / 2 ? -1.0f : static_cast<float>(std::sin(lo));
-    f.max_uz = hi >= std::numbers::pi / 2 ? 1.0f : static_cast<float>(std::sin(hi));
-  } else {
-    f = frustum_filter(fixed);
-    f.only_open = true;
-    f.moving = moving;
-  }
+  // Searched: only directions that some frustum within the pitch range can contain.
+  Filter f = frustum_filter(fixed);
+  if (q.search_orientation) f.region = search_band();
+  f.only_open = true;
+  f.moving = moving;
   const std::vector<std::uint32_t> ids = gather_visible(f);
 
   std::vector<RayGainQuery> queries(ids.size());
@@ -523,20 +397,16 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
     const float inv = 1.0f / queries[k].ray.distance_m;
     dx[k] = (p[0] - c[0]) * inv, dy[k] = (p[1] - c[1]) * inv, dz[k] = (p[2] - c[2]) * inv;
   }
-  scene_.heuristic->ray_gains(store_.view(), queries, gain);
+  scene().heuristic->ray_gains(store_.view(), queries, gain);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const std::uint32_t s = ids[k];
-    unsigned n = store_.count(s);
-    float h = h_[s];
-    if (const float* without = moving ? moving->find(s) : nullptr) {  // the state without the moving view
-      h = *without;
-      --n;
-    }
-    gain[k] = sample_cost(h, n, objective_params_) - sample_cost(h + gain[k], n + 1, objective_params_);
+    SampleState state{h_[s], store_.count(s)};
+    if (const float* without = moving ? moving->find(s) : nullptr) state = {*without, state.count - 1};
+    gain[k] = addition_gain(state.h, state.count, gain[k], objective_params_);
   }
   const GainDirections dirs{dx, dy, dz, gain};
   const OrientationChoice choice =
-      q.search_orientation ? search_->search(dirs) : search_->evaluate(q.yaw_deg, q.pitch_deg, dirs);
+      q.search_orientation ? orientation_search().search(dirs) : orientation_search().evaluate(q.yaw_deg, q.pitch_deg, dirs);
   CandidateResult result;
   result.pose.position = q.position;
   result.pose.yaw_deg = choice.yaw_deg;
@@ -546,10 +416,7 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
   return result;
 }
 
-void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
-  require_setup("evaluate_candidates");
-  check_candidate_queries("cpu", queries, results.size(), views_.size(),
-                          [&](std::uint32_t id) { return views_[id].active; });
+void CpuBackend::evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) {
   const auto t0 = now_ns();
   arena_->execute([&] {
     // Each moving view's samples and h without it, once until the state changes.
@@ -573,20 +440,15 @@ void CpuBackend::evaluate_candidates(std::span<const CandidateQuery> queries, st
   candidate_ns_.fetch_add(now_ns() - t0, std::memory_order_relaxed);
 }
 
-double CpuBackend::removal_delta(std::uint32_t id) {
-  require_setup("removal_delta");
-  check_id(id, "removal_delta");
-  const ViewRecord& view = views_[id];
-  if (!view.active) throw Error("cpu backend: removal_delta: view " + std::to_string(id) + " is not active");
+double CpuBackend::view_removal_delta(std::uint32_t id) {
+  const std::vector<std::uint32_t>& samples = view_samples_[id];
   double delta = 0.0;
   arena_->execute([&] {
     // The view's pair terms (ray_gains skips the view's own ray in each list).
-    const std::vector<float> dh = h_changes(view.samples, observation_rays(view.pose.position, view.samples, id));
+    const std::vector<float> dh = h_changes(samples, observation_rays(view(id).position, samples, id));
     for (std::size_t k = 0; k < dh.size(); ++k) {
-      const std::uint32_t s = view.samples[k];
-      const unsigned n = store_.count(s);
-      const float h_after = std::max(0.0f, h_[s] - dh[k]);
-      delta += double(sample_cost(h_after, n - 1, objective_params_)) - sample_cost(h_[s], n, objective_params_);
+      const std::uint32_t s = samples[k];
+      delta += removal_change(h_[s], store_.count(s), dh[k], objective_params_);
     }
   });
   return delta;
@@ -601,7 +463,7 @@ ProgressFigures CpuBackend::progress() const {
 EngineFigures CpuBackend::figures() const {
   require_setup("figures");
   EngineFigures f = compute_figures(h_, store_.counts(), objective_params_);
-  for (const auto& v : views_) f.num_active_views += v.active;
+  for (std::uint32_t v = 0; v < num_views(); ++v) f.num_active_views += is_active(v);
   f.num_observation_rays = store_.num_rays();
   f.observation_bytes = store_.ray_bytes();
   return f;
@@ -654,7 +516,7 @@ nlohmann::json CpuBackend::statistics() const {
   j["observation_ray_bytes"] = store_.ray_bytes();
   j["observation_index_bytes"] = store_.index_bytes();
   std::size_t view_bytes = 0;
-  for (const auto& v : views_) view_bytes += v.samples.capacity() * sizeof(std::uint32_t);
+  for (const auto& v : view_samples_) view_bytes += v.capacity() * sizeof(std::uint32_t);
   j["view_sample_bytes"] = view_bytes;
   j["bytes_per_observation_ray"] = store_.num_rays() ? double(store_.ray_bytes()) / store_.num_rays() : 0.0;
   j["list_relocations"] = store_.relocations();

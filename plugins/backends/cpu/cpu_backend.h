@@ -20,33 +20,23 @@
 #include "embree_scene.h"
 #include "observation_store.h"
 #include "reconplan/config/parameters.h"
-#include "reconplan/engine/backend.h"
+#include "reconplan/engine/backend_base.h"
 #include "reconplan/engine/frustum.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/engine/orientation_search.h"
 #include "reconplan/engine/sample_grid.h"
+#include "reconplan/engine/visibility_rule.h"
 
 namespace reconplan::cpu {
 
-class CpuBackend final : public Backend {
+class CpuBackend final : public BackendBase {
  public:
   static ParameterSchema schema();
   explicit CpuBackend(const ParameterSet& params);
   ~CpuBackend() override;
 
-  void setup(const EngineScene& scene) override;
+  BackendSpecs specs() const override { return {"cpu", false, true}; }
   std::string description() const override;
-
-  void set_views(std::span<const ViewPose> views) override;
-  std::uint32_t add_view(const ViewPose& pose) override;
-  std::size_t num_views() const override { return views_.size(); }
-  ViewPose view(std::uint32_t id) const override;
-  bool is_active(std::uint32_t id) const override;
-  void deactivate_views(std::span<const std::uint32_t> ids) override;
-  void activate_views(std::span<const std::uint32_t> ids, std::span<const ViewPose> poses) override;
-
-  void evaluate_candidates(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
-  double removal_delta(std::uint32_t id) override;
 
   double objective() const override { return objective_; }
   EngineFigures figures() const override;
@@ -59,7 +49,13 @@ class CpuBackend final : public Backend {
   nlohmann::json microbenchmark(const nlohmann::json& request) override;
 
  private:
-  /// Which samples a visibility query considers (before the occlusion test).
+  void prepare_scene(const EngineScene& scene) override;
+  void rebuild_views(std::size_t previous_views) override;
+  void activate_rays(std::span<const std::uint32_t> ids) override;
+  void deactivate_rays(std::span<const std::uint32_t> ids) override;
+  void evaluate(std::span<const CandidateQuery> queries, std::span<CandidateResult> results) override;
+  double view_removal_delta(std::uint32_t id) override;
+
   /// A candidate's moving view (CandidateQuery::moving_view), prepared once per state: h of the
   /// samples it sees as it would be without it, and which cells hold samples that it alone keeps
   /// at h_max (open without it, so the candidate's cell and sample culling must keep them).
@@ -81,11 +77,7 @@ class CpuBackend final : public Backend {
 
   struct Filter {
     Vec3f centre = Vec3f::Zero();
-    enum class Shape { Frustum, Cone, ElevationBand } shape = Shape::Frustum;
-    CameraRotation rotation{};   ///< Frustum
-    float axis[3] = {0, 0, -1};  ///< Cone (and cell culling of Frustum)
-    float cos_cone = -1.0f;      ///< Cone and cell culling
-    float min_uz = -1.0f, max_uz = 1.0f;  ///< ElevationBand: z of the unit direction camera → sample
+    ViewRegion region;           ///< the directions accepted (engine/visibility_rule.h)
     bool only_open = false;      ///< skip samples with h ≥ h_max (their gain is 0 whatever happens)
     const MovingView* moving = nullptr;  ///< only_open: also keep its samples (without it they may be open)
     /// Frustum: world-space normals of its four side planes and its image plane, pointing out of
@@ -112,14 +104,6 @@ class CpuBackend final : public Backend {
   void apply_h_changes(std::span<const std::uint32_t> samples, std::span<const float> delta_h, float sign,
                        const std::vector<double>& old_cost);
   std::vector<double> costs(std::span<const std::uint32_t> samples) const;
-  void require_setup(const char* what) const;
-  void check_id(std::uint32_t id, const char* what) const;
-
-  struct ViewRecord {
-    ViewPose pose;
-    bool active = false;
-    std::vector<std::uint32_t> samples;  ///< internal ids it sees (ascending) while active
-  };
 
   // parameters
   double ray_epsilon_m_;
@@ -127,16 +111,9 @@ class CpuBackend final : public Backend {
   bool single_rays_;
 
   // scene
-  EngineScene scene_;
-  bool ready_ = false;
   std::unique_ptr<tbb::task_arena> arena_;
   std::unique_ptr<EmbreeScene> embree_;
   std::unique_ptr<SampleGrid> grid_;
-  std::unique_ptr<OrientationSearch> search_;
-  FrustumShape frustum_{};
-  double half_diagonal_rad_ = 0.0;
-  float max_distance_ = 0.0f;
-  float cos_max_observation_ = 0.0f;
   ObjectiveParams objective_params_;
 
   // samples in internal (cell) order
@@ -148,7 +125,7 @@ class CpuBackend final : public Backend {
   // state
   std::vector<float> h_;
   ObservationStore store_;
-  std::vector<ViewRecord> views_;
+  std::vector<std::vector<std::uint32_t>> view_samples_;  ///< per view: internal ids it sees (ascending) while active
   double objective_ = 0.0;
   std::size_t num_unseen_ = 0;
   std::size_t num_open_ = 0;  ///< samples with h < h_max (Σ open_in_cell_)
