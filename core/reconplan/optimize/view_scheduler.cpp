@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
+#include "reconplan/airspace/placement.h"
 #include "reconplan/optimize/rng_streams.h"
 #include "reconplan/util/error.h"
 #include "reconplan/util/progress.h"
@@ -86,11 +87,11 @@ bool lift_into_airspace(const Airspace& airspace, Vec3d& p) {
   const double step = 0.5;
   for (double z = std::max(p.z(), box.min().z()); z <= box.max().z(); z += step) {
     const Vec3d q(p.x(), p.y(), z);
-    if (airspace.is_safe(q)) { p = q; return true; }
+    if (safe_for_placement(airspace, q)) { p = q; return true; }
   }
   for (double z = std::min(p.z(), box.max().z()); z >= box.min().z(); z -= step) {
     const Vec3d q(p.x(), p.y(), z);
-    if (airspace.is_safe(q)) { p = q; return true; }
+    if (safe_for_placement(airspace, q)) { p = q; return true; }
   }
   return false;
 }

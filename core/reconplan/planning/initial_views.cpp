@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "reconplan/airspace/placement.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan {
@@ -99,11 +100,11 @@ bool make_safe(ViewPose& view, const Airspace& airspace) {
     // Up first (obstacles are below a drone), then down (above the ceiling).
     for (double z = start.z(); z <= b.max().z(); z += step) {
       const Vec3d p(xy.x(), xy.y(), z);
-      if (airspace.is_safe(p)) return view.position = p, true;
+      if (safe_for_placement(airspace, p)) return view.position = p, true;
     }
     for (double z = start.z() - step; z >= b.min().z(); z -= step) {
       const Vec3d p(xy.x(), xy.y(), z);
-      if (airspace.is_safe(p)) return view.position = p, true;
+      if (safe_for_placement(airspace, p)) return view.position = p, true;
     }
     return false;
   };
