@@ -22,7 +22,7 @@ namespace reconplan {
 /// PluginAbi.VersionMovesWithTheInterfaceHeaders (tests/plugin/plugin_abi_test.cpp) fails when the
 /// interface headers change without it moving (record: plugin_abi.txt). 2: Backend's vtable
 /// (BackendSpecs, move_views pure) and BackendBase.
-inline constexpr int kPluginAbiVersion = 2;
+inline constexpr int kPluginAbiVersion = 3;
 
 enum class PluginKind { Heuristic, Backend, Optimizer, Tour };
 const char* plugin_kind_name(PluginKind kind);     ///< "heuristic", "backend", "optimizer", "tour"
