@@ -116,7 +116,7 @@ void ViewScheduler::setup(const OptimizationProblem& problem) {
   std::size_t lifted = 0;
   for (std::size_t i = 0; i < problem_.initial_views.size(); ++i) {
     ViewPose& v = problem_.initial_views[i];
-    if (problem_.airspace->is_safe(v.position)) continue;
+    if (problem_.airspace->is_safe(v.position)) continue;  // the initial network kept its margin (placement.h)
     const Vec3d before = v.position;
     if (!lift_into_airspace(*problem_.airspace, v.position)) {
       std::ostringstream s;

@@ -92,7 +92,9 @@ std::vector<Vec2d> grid_points(const Vec2d& lo, const Vec2d& hi, std::size_t cou
 }
 
 bool make_safe(ViewPose& view, const Airspace& airspace) {
-  if (airspace.is_safe(view.position)) return true;
+  // A grid point exactly min_distance_m from a wall (round coordinates in a city model) is safe
+  // but on the boundary: it moves like an unsafe one (placement.h).
+  if (safe_for_placement(airspace, view.position)) return true;
   const Box3d b = airspace.bounds();
   const double step = 0.5;
   const Vec3d start = view.position;
