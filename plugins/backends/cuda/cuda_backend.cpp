@@ -733,5 +733,7 @@ namespace {
 
 RECONPLAN_EXPORT_PLUGIN_FACTORY(reconplan::Backend, &reconplan::cuda::CudaBackend::schema,
                                 &reconplan::cuda::create_without_cuda, "cuda",
-                                "Reconstructability engine on an NVIDIA GPU (this build has no CUDA code)")
+                                // The same summary as a CUDA build's: docs/parameters.md is one page for
+                                // both (creating the plugin says that this build has no CUDA code).
+                                "Reconstructability engine on an NVIDIA GPU: SAH BVH visibility, device observation lists")
 #endif
