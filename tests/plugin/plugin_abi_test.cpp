@@ -78,10 +78,10 @@ std::string normalized(const std::string& text) {
 /// The interface headers: the roots and every "reconplan/..." header they include, transitively.
 std::set<std::string> interface_headers() {
   std::set<std::string> found;
-  std::vector<std::string> todo(std::begin(kInterfaceRoots), std::end(kInterfaceRoots));
-  while (!todo.empty()) {
-    const std::string header = todo.back();
-    todo.pop_back();
+  std::vector<std::string> pending(std::begin(kInterfaceRoots), std::end(kInterfaceRoots));
+  while (!pending.empty()) {
+    const std::string header = pending.back();
+    pending.pop_back();
     if (!found.insert(header).second) continue;
     std::istringstream lines(read_file(kCoreDir / header));
     for (std::string line; std::getline(lines, line);) {
@@ -90,7 +90,7 @@ std::set<std::string> interface_headers() {
       if (at == std::string::npos) continue;
       const std::size_t begin = at + directive.size() - std::string("reconplan/").size();
       const std::size_t end = line.find('"', begin);
-      if (end != std::string::npos) todo.push_back(line.substr(begin, end - begin));
+      if (end != std::string::npos) pending.push_back(line.substr(begin, end - begin));
     }
   }
   return found;
