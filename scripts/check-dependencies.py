@@ -9,8 +9,9 @@ order is a real bottom-to-top order and has no cycle. The table "Allowed excepti
 lists single includes that break the rule on purpose, each with its reason.
 
 Checked:
-  - every `#include "reconplan/..."` / `<reconplan/...>` in core/, plugins/ and bench/ (if
-    present) names a module the including folder may include;
+  - every `#include "reconplan/..."` / `<reconplan/...>` in core/, plugins/, bench/ (if
+    present) and any other plugin folder (one whose CMakeLists.txt calls reconplan_add_plugin)
+    names a module the including folder may include;
   - no plugin includes another plugin's files (a relative path out of its folder, or a header
     that only another plugin's folder has);
   - every folder under core/reconplan/ has a row (a new module must be placed in the order), and
@@ -136,20 +137,34 @@ def includes(root, path):
                 yield number, match.group(1), match.group(2)
 
 
-def is_test_file(path):
-    parts = path.split("/")
-    name = parts[-1]
-    return "tests" in parts[3:-1] or "_test." in name or name.startswith("test_")
+def plugin_folders(root):
+    """The plugin folders: every plugins/<kind>/<name> (as the top-level CMakeLists.txt adds them)
+    and every other folder whose CMakeLists.txt calls reconplan_add_plugin() (tests/example_plugins)."""
+    folders = set(os.path.relpath(path, root) for path in glob.glob(os.path.join(glob.escape(root), "plugins", "*", "*"))
+                  if os.path.isdir(path))
+    for top in ("tests", "bench", "examples"):
+        for directory, _, files in os.walk(os.path.join(root, top)):
+            if "CMakeLists.txt" in files:
+                with open(os.path.join(directory, "CMakeLists.txt"), encoding="utf-8", errors="replace") as f:
+                    if re.search(r"^\s*reconplan_add_plugin\s*\(", f.read(), re.MULTILINE):
+                        folders.add(os.path.relpath(directory, root))
+    return sorted(folders)
 
 
-def unit_of(path):
-    """The table row a file belongs to, and its plugin folder (None outside plugins/)."""
+def is_test_file(path, plugin):
+    inside = path[len(plugin) + 1 :].split("/")
+    name = inside[-1]
+    return "tests" in inside[:-1] or "_test." in name or name.startswith("test_")
+
+
+def unit_of(path, plugins):
+    """The table row a file belongs to, and its plugin folder (None outside a plugin)."""
     parts = path.split("/")
+    plugin = next((folder for folder in plugins if path.startswith(folder + "/")), None)
+    if plugin:
+        return (PLUGIN_TESTS_ROW if is_test_file(path, plugin) else PLUGINS_ROW), plugin
     if parts[0] == "core" and len(parts) > 3 and parts[1] == "reconplan":
         return parts[2], None
-    if parts[0] == "plugins" and len(parts) > 3:
-        plugin = "/".join(parts[:3])
-        return (PLUGIN_TESTS_ROW if is_test_file(path) else PLUGINS_ROW), plugin
     if parts[0] == "bench":
         return BENCH_ROW, None
     return None, None
@@ -186,43 +201,38 @@ def check_module_rows(root, rules, problems):
             problems.append(f"{DOC}: the table has a row `{name}`, but there is no folder core/reconplan/{name}")
 
 
-def other_plugin_header(root, plugin, header):
+def other_plugin_header(root, plugins, plugin, header):
     """The other plugin folder that has `header` (reached through its include directory), if any."""
-    plugins_dir = os.path.join(root, "plugins")
-    for kind in sorted(os.listdir(plugins_dir)):
-        kind_dir = os.path.join(plugins_dir, kind)
-        if not os.path.isdir(kind_dir):
-            continue
-        for name in sorted(os.listdir(kind_dir)):
-            folder = f"plugins/{kind}/{name}"
-            if folder != plugin and os.path.isfile(os.path.join(root, folder, header)):
-                return folder
-    return None
+    return next((folder for folder in plugins
+                 if folder != plugin and os.path.isfile(os.path.join(root, folder, header))), None)
 
 
-def check_plugin_include(root, path, plugin, header, problems, where, rules):
+def check_plugin_include(root, plugins, path, plugin, header, problems, where, rules):
     directory = os.path.dirname(path)
     resolved = os.path.normpath(os.path.join(directory, header))
     for candidate in (resolved, os.path.normpath(os.path.join(plugin, header))):
         if os.path.isfile(os.path.join(root, candidate)):
             if candidate.startswith(plugin + "/"):
                 return  # its own file
-            if candidate.startswith("plugins/") and not rules.excuses(path, header):
+            owner = next((folder for folder in plugins if candidate.startswith(folder + "/")), None)
+            if owner and not rules.excuses(path, header):
                 problems.append(f"{where}: includes `{candidate}` of another plugin: a plugin includes only its own "
                                 "files and core headers (share code through core/reconplan)")
             return
-    owner = other_plugin_header(root, plugin, header)
+    owner = other_plugin_header(root, plugins, plugin, header)
     if owner and not rules.excuses(path, header):
         problems.append(f"{where}: includes `{header}` of the plugin {owner}: a plugin includes only its own files "
                         "and core headers (share code through core/reconplan)")
 
 
 def check_includes(root, rules, problems):
-    for top in ("core", "plugins", "bench"):
+    plugins = plugin_folders(root)
+    scanned = ["core", "plugins", "bench"] + [folder for folder in plugins if not folder.startswith("plugins/")]
+    for top in scanned:
         if not os.path.isdir(os.path.join(root, top)):
             continue
         for path in source_files(root, top):
-            unit, plugin = unit_of(path)
+            unit, plugin = unit_of(path, plugins)
             if unit is None:
                 continue
             allowed = rules.allowed.get(unit)
@@ -240,7 +250,7 @@ def check_includes(root, rules, problems):
                             f"(it may include: {', '.join(m for m in rules.order if m in allowed and m != unit)}; "
                             f"the rule and the order are in {DOC}, '{MODULES_HEADING}')")
                 elif plugin:
-                    check_plugin_include(root, path, plugin, header, problems, where, rules)
+                    check_plugin_include(root, plugins, path, plugin, header, problems, where, rules)
 
 
 def cited_paths(lines):

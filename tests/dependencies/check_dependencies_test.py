@@ -70,26 +70,32 @@ class CheckDependencies(unittest.TestCase):
                                      r"`reconplan/engine/heuristic\.h` of the module `engine`, which is not below it")
         self.assertNotIn("planted.h:3", out)  # util is below geometry
 
+    def assert_planted_include_fails(self, path, include, pattern):
+        """Appends `#include "include"` to `path` and expects the checker to name it with `pattern`."""
+        self.append(path, f'\n#include "{include}"\n')
+        self.assert_fails_with(re.escape(path) + r":\d+: " + pattern)
+
     def test_the_core_including_an_upper_library_fails(self):
-        self.append("core/reconplan/engine/objective.h", '\n#include "reconplan/pipeline/plan_engine.h"\n')
-        self.assert_fails_with(r"core/reconplan/engine/objective\.h:\d+: `engine` includes "
-                               r"`reconplan/pipeline/plan_engine\.h` of the module `pipeline`")
+        self.assert_planted_include_fails("core/reconplan/engine/objective.h", "reconplan/pipeline/plan_engine.h",
+                                          r"`engine` includes `reconplan/pipeline/plan_engine\.h` of the module `pipeline`")
 
     def test_a_plugin_including_an_upper_module_fails(self):
-        self.append("plugins/heuristics/smith2018/smith2018.cpp", '#include "reconplan/pipeline/plan_engine.h"\n')
-        self.assert_fails_with(r"plugins/heuristics/smith2018/smith2018\.cpp:\d+: `plugins/<kind>/<name>` includes "
-                               r"`reconplan/pipeline/plan_engine\.h`")
+        self.assert_planted_include_fails("plugins/heuristics/smith2018/smith2018.cpp", "reconplan/pipeline/plan_engine.h",
+                                          r"`plugins/<kind>/<name>` includes `reconplan/pipeline/plan_engine\.h`")
+
+    def test_a_plugin_folder_outside_plugins_is_checked_too(self):
+        self.assert_planted_include_fails("tests/example_plugins/pair_count/pair_count.cpp",
+                                          "reconplan/pipeline/plan_engine.h",
+                                          r"`plugins/<kind>/<name>` includes `reconplan/pipeline/plan_engine\.h`")
 
     def test_a_plugin_including_another_plugins_file_fails(self):
-        self.append("plugins/optimizers/simplex/simplex_optimizer.cpp",
-                    '#include "../../backends/cpu/embree_scene.h"\n')
-        self.assert_fails_with(r"plugins/optimizers/simplex/simplex_optimizer\.cpp:\d+: includes "
-                               r"`plugins/backends/cpu/embree_scene\.h` of another plugin")
+        self.assert_planted_include_fails("plugins/optimizers/simplex/simplex_optimizer.cpp",
+                                          "../../backends/cpu/embree_scene.h",
+                                          r"includes `plugins/backends/cpu/embree_scene\.h` of another plugin")
 
     def test_a_plugin_including_a_header_only_another_plugin_has_fails(self):
-        self.append("plugins/tour/two_opt/two_opt_tour.cpp", '#include "observation_store.h"\n')
-        self.assert_fails_with(r"plugins/tour/two_opt/two_opt_tour\.cpp:\d+: includes `observation_store\.h` "
-                               r"of the plugin plugins/backends/cpu")
+        self.assert_planted_include_fails("plugins/tour/two_opt/two_opt_tour.cpp", "observation_store.h",
+                                          r"includes `observation_store\.h` of the plugin plugins/backends/cpu")
 
     def test_a_bench_program_including_the_cli_fails(self):
         self.write("bench/planted/planted_bench.cpp",
@@ -120,9 +126,8 @@ class CheckDependencies(unittest.TestCase):
         os.makedirs(os.path.join(self.root, "core/reconplan/io"), exist_ok=True)
         shutil.move(os.path.join(self.root, "core/reconplan/geometry/types.h"),
                     os.path.join(self.root, "core/reconplan/io/types.h"))
-        self.append("core/reconplan/geometry/mesh.h", '\n#include "reconplan/io/types.h"\n')
-        self.assert_fails_with(r"core/reconplan/geometry/mesh\.h:\d+: `geometry` includes `reconplan/io/types\.h` "
-                               r"of the module `io`")
+        self.assert_planted_include_fails("core/reconplan/geometry/mesh.h", "reconplan/io/types.h",
+                                          r"`geometry` includes `reconplan/io/types\.h` of the module `io`")
 
     def test_an_exception_that_excuses_nothing_fails(self):
         path = os.path.join(self.root, "plugins/heuristics/furukawa2010/furukawa2010_test.cpp")
