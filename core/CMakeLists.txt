@@ -47,7 +47,7 @@ target_compile_definitions(reconplan_core PUBLIC BOOST_DLL_USE_STD_FS
 target_link_libraries(reconplan_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog yaml-cpp TBB::tbb Threads::Threads
          Boost::headers
-  PRIVATE ${CMAKE_DL_LIBS} reconplan_warnings)
+  PRIVATE ${CMAKE_DL_LIBS} reconplan_warnings reconplan_werror)
 set_target_properties(reconplan_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS reconplan_core LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
@@ -58,7 +58,7 @@ function(reconplan_add_module)
   file(GLOB _srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
   list(FILTER _srcs EXCLUDE REGEX "_test\\.cpp$")
   add_library(reconplan_${M_NAME} SHARED ${_srcs})
-  target_link_libraries(reconplan_${M_NAME} PUBLIC reconplan_core ${M_LIBS} PRIVATE reconplan_warnings ${M_PRIVATE_LIBS})
+  target_link_libraries(reconplan_${M_NAME} PUBLIC reconplan_core ${M_LIBS} PRIVATE reconplan_warnings reconplan_werror ${M_PRIVATE_LIBS})
   set_target_properties(reconplan_${M_NAME} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS reconplan_${M_NAME} LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   set_property(GLOBAL APPEND PROPERTY RECONPLAN_MODULE_TARGETS reconplan_${M_NAME})
@@ -74,5 +74,5 @@ endforeach()
 file(GLOB RECONPLAN_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/reconplan/cli/*.cpp")
 add_executable(reconplan ${RECONPLAN_CLI_SOURCES})
 get_property(_module_targets GLOBAL PROPERTY RECONPLAN_MODULE_TARGETS)
-target_link_libraries(reconplan PRIVATE reconplan_core ${_module_targets} CLI11::CLI11 reconplan_warnings)
+target_link_libraries(reconplan PRIVATE reconplan_core ${_module_targets} CLI11::CLI11 reconplan_warnings reconplan_werror)
 install(TARGETS reconplan RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

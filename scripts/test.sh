@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/check-format.sh  # listed files and files new since main (docs/conventions.md)
 python3 scripts/check-dependencies.py  # the module order of docs/architecture.md
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=ON
+# RECONPLAN_WERROR: a compiler warning in core/ fails the run (docs/conventions.md, "Warnings").
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRECONPLAN_BUILD_TESTS=ON -DRECONPLAN_WERROR=ON
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600
 

@@ -181,7 +181,8 @@ std::string kml_document(const MissionContext& ctx) {
                        f + 1, flight.images, flight.distance_m, flight.duration_s / 60.0);
     out += "<LineString>\n<altitudeMode>absolute</altitudeMode>\n<coordinates>";
     for (std::size_t i = 0; i < flight.waypoints.size(); ++i) {
-      out += (i ? " " : "") + coordinates(flight.waypoints[i].position);
+      if (i > 0) out += ' ';
+      out += coordinates(flight.waypoints[i].position);
     }
     out += "</coordinates>\n</LineString>\n</Placemark>\n";
   }

@@ -14,7 +14,7 @@ NetworkArea placement_area(const OptimizationProblem& problem) {
   if (problem.scene_bounds.isEmpty()) {
     throw InputError("the scene bounds of the optimization problem are empty (no proxy geometry?)");
   }
-  return NetworkArea{problem.scene_bounds};
+  return NetworkArea{.bounds = problem.scene_bounds, .inside = {}};
 }
 
 OptimizationResult placement_result(const OptimizationProblem& problem, const InitialNetwork& network,

@@ -53,14 +53,13 @@ nlohmann::json write_evaluation_outputs(const std::filesystem::path& dir, const 
   cloud.value_name = "reconstructability";
   const auto ply = dir / (prefix + "samples.ply");
   write_point_cloud_ply(ply, cloud);
-  HistogramPlot plot;
-  plot.title = "Reconstructability h of " + std::to_string(h.size()) + " samples";
-  plot.x_label = "h";
-  plot.lo = 0.0;
-  plot.hi = std::max(2.0 * h_max, 1.0);
-  plot.bins = 40;
-  plot.marker = h_max;
-  plot.marker_label = "h_max";
+  const HistogramPlot plot{.title = "Reconstructability h of " + std::to_string(h.size()) + " samples",
+                           .x_label = "h",
+                           .lo = 0.0,
+                           .hi = std::max(2.0 * h_max, 1.0),
+                           .bins = 40,
+                           .marker = h_max,
+                           .marker_label = "h_max"};
   const auto svg = dir / (prefix + "h_histogram.svg");
   write_histogram_svg(svg, h, plot);
   return {{"samples_ply", ply.string()}, {"h_histogram_svg", svg.string()}};
