@@ -8,6 +8,9 @@
 # plugin's objects directly so its internals can be unit-tested.
 # CUDA_SOURCES are compiled only where nvcc was found (RECONPLAN_HAVE_CUDA); the plugin then
 # gets RECONPLAN_WITH_CUDA=1.
+# A folder that sets RECONPLAN_PLUGIN_OUTPUT_DIRECTORY to another directory before adding a plugin
+# (tests/example_plugins) gets the library there: found only through `plugins.paths` or
+# RECONPLAN_PLUGIN_PATH, not installed, and not among the shipped plugins (RECONPLAN_PLUGIN_TARGETS).
 function(reconplan_add_plugin)
   cmake_parse_arguments(P "" "KIND;NAME" "SOURCES;CUDA_SOURCES;LIBS;TESTS;TEST_LIBS" ${ARGN})
   if(NOT P_KIND OR NOT P_NAME)
@@ -36,8 +39,10 @@ function(reconplan_add_plugin)
     LIBRARY_OUTPUT_DIRECTORY "${RECONPLAN_PLUGIN_OUTPUT_DIRECTORY}"
     BUILD_RPATH "$ORIGIN/../..;$ORIGIN"
     INSTALL_RPATH "$ORIGIN/../..")
-  install(TARGETS ${target} LIBRARY DESTINATION "${RECONPLAN_PLUGIN_SUBDIR}")
-  set_property(GLOBAL APPEND PROPERTY RECONPLAN_PLUGIN_TARGETS ${target})
+  if(RECONPLAN_PLUGIN_OUTPUT_DIRECTORY STREQUAL "${CMAKE_BINARY_DIR}/${RECONPLAN_PLUGIN_SUBDIR}")
+    install(TARGETS ${target} LIBRARY DESTINATION "${RECONPLAN_PLUGIN_SUBDIR}")
+    set_property(GLOBAL APPEND PROPERTY RECONPLAN_PLUGIN_TARGETS ${target})
+  endif()
 
   if(RECONPLAN_BUILD_TESTS AND P_TESTS)
     reconplan_add_test(NAME "${P_KIND}_${P_NAME}" SOURCES ${P_TESTS} LIBS ${target}_obj ${P_TEST_LIBS})
