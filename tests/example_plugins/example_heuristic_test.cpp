@@ -62,6 +62,7 @@ TEST_F(ExampleHeuristic, IsFoundOnlyThroughPluginsPaths) {
 TEST_F(ExampleHeuristic, CountsThePairsOfViewsThatSeeEachSample) {
   auto s = session("pair_count");
   EXPECT_EQ(s->heuristic_name, "pair_count");
+  EXPECT_FALSE(s->heuristic->specs().has_device_code);  // the default specs: a CPU-only heuristic
   // Nadir views at 20 m whose footprints (about 15 × 10 m) overlap partly, and one apart: samples
   // are seen by zero to four views.
   s->backend->set_views(

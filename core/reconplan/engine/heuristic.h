@@ -16,6 +16,13 @@
 
 namespace reconplan {
 
+/// What a heuristic is like, for backends that adapt to it (one struct, so that a new capability
+/// is a field, not a virtual; as BackendSpecs).
+struct HeuristicSpecs {
+  /// Built with nvcc: the device entry points of Heuristic work (the cuda backend needs them).
+  bool has_device_code = false;
+};
+
 class Heuristic {
  public:
   virtual ~Heuristic() = default;
@@ -40,11 +47,11 @@ class Heuristic {
   virtual void ray_gains(const ObservationListsView& lists, std::span<const RayGainQuery> queries,
                          std::span<float> gain_out) const = 0;
 
-  /// True where the plugin was built with nvcc and the device entry points below work.
-  virtual bool has_device_code() const { return false; }
+  /// Its capabilities; the default is a CPU-only heuristic.
+  virtual HeuristicSpecs specs() const { return {}; }
   /// Device versions of sample_values / ray_gains. All pointers are device pointers (the lists'
   /// arrays too); `stream` is a cudaStream_t. `samples` may be null for all samples. Throws
-  /// DeviceError if the plugin has no device code.
+  /// DeviceError if the plugin has no device code (specs().has_device_code is false).
   virtual void device_sample_values(const ObservationListsView& lists, const std::uint32_t* samples,
                                     std::uint32_t num_samples, float* h_out, void* stream) const;
   virtual void device_ray_gains(const ObservationListsView& lists, const RayGainQuery* queries,

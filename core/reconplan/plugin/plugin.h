@@ -21,8 +21,9 @@ namespace reconplan {
 /// Bumped whenever the interface plugins are compiled against changes incompatibly; the test
 /// PluginAbi.VersionMovesWithTheInterfaceHeaders (tests/plugin/plugin_abi_test.cpp) fails when the
 /// interface headers change without it moving (record: plugin_abi.txt). 2: Backend's vtable
-/// (BackendSpecs, move_views pure) and BackendBase.
-inline constexpr int kPluginAbiVersion = 3;
+/// (BackendSpecs, move_views pure) and BackendBase. 4: Heuristic's vtable (specs() and
+/// HeuristicSpecs in place of has_device_code()).
+inline constexpr int kPluginAbiVersion = 4;
 
 enum class PluginKind { Heuristic, Backend, Optimizer, Tour };
 const char* plugin_kind_name(PluginKind kind);     ///< "heuristic", "backend", "optimizer", "tour"

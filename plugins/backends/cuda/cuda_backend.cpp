@@ -232,9 +232,9 @@ void CudaBackend::prepare_scene(const EngineScene& scene) {
   auto d = std::make_unique<DeviceState>();
   d->info = open_device(device_index_);
   d->profile.enable_kernel_timing(time_kernels_);
-  if (!scene.heuristic->has_device_code()) {
-    throw DeviceError("cuda backend: the heuristic plugin has no device code (it was built without nvcc); rebuild "
-                      "reconplan with the CUDA toolkit or set `backend: cpu`");
+  if (!scene.heuristic->specs().has_device_code) {
+    throw DeviceError("cuda backend: the heuristic plugin has no device code (it was built without nvcc, or it is "
+                      "written for the CPU only); rebuild reconplan with the CUDA toolkit or set `backend: cpu`");
   }
   const SampleSet& samples = *scene.samples;
   const EngineOptions& o = scene.options;

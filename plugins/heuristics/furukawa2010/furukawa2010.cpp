@@ -45,7 +45,7 @@ class Furukawa2010Heuristic final : public PairHeuristic<furukawa2010::Pair> {
   }
 
 #if defined(RECONPLAN_WITH_CUDA)
-  bool has_device_code() const override { return true; }
+  HeuristicSpecs specs() const override { return {.has_device_code = true}; }
   void device_sample_values(const ObservationListsView& lists, const std::uint32_t* samples,
                             std::uint32_t num_samples, float* h_out, void* stream) const override {
     furukawa2010::device_sample_values(pair_function(), lists, samples, num_samples, h_out, stream);

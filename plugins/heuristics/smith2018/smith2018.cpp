@@ -44,7 +44,7 @@ class Smith2018Heuristic final : public PairHeuristic<smith2018::Pair> {
   }
 
 #if defined(RECONPLAN_WITH_CUDA)
-  bool has_device_code() const override { return true; }
+  HeuristicSpecs specs() const override { return {.has_device_code = true}; }
   void device_sample_values(const ObservationListsView& lists, const std::uint32_t* samples,
                             std::uint32_t num_samples, float* h_out, void* stream) const override {
     smith2018::device_sample_values(pair_function(), lists, samples, num_samples, h_out, stream);

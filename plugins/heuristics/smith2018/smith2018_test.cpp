@@ -124,9 +124,9 @@ TEST(Smith2018, ConstantsAreParameters) {
 TEST(Smith2018, DeviceEntryPointsMatchTheBuild) {
   const auto h = make();
 #if defined(RECONPLAN_WITH_CUDA)
-  EXPECT_TRUE(h->has_device_code());
+  EXPECT_TRUE(h->specs().has_device_code);
 #else
-  EXPECT_FALSE(h->has_device_code());
+  EXPECT_FALSE(h->specs().has_device_code);
   EXPECT_THROW(h->device_sample_values({}, nullptr, 0, nullptr, nullptr), DeviceError);
 #endif
 }
