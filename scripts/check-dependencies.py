@@ -14,9 +14,10 @@ Checked:
     names a module the including folder may include;
   - no plugin includes another plugin's files (a relative path out of its folder, or a header
     that only another plugin's folder has);
-  - every folder under core/reconplan/ has a row (a new module must be placed in the order), and
-    the rows' libraries match core/CMakeLists.txt (RECONPLAN_CORE_MODULES is reconplan_core, a
-    folder with its own CMakeLists.txt is reconplan_<folder>, cli is the executable);
+  - every folder under core/reconplan/ has a row (a new module must be placed in the order), the
+    rows' libraries match core/CMakeLists.txt (RECONPLAN_CORE_MODULES is reconplan_core, a
+    folder with its own CMakeLists.txt is reconplan_<folder>, cli is the executable), and a
+    module's library links (reconplan_add_module LIBS, transitively) every library it may include;
   - every path docs/architecture.md cites exists in the repository.
 
 Folders are found on disk, so moving files between modules or adding one needs no edit here.
@@ -199,6 +200,43 @@ def check_module_rows(root, rules, problems):
     for name in rules.order:
         if " " not in name and "/" not in name and name != BENCH_ROW and name not in os.listdir(modules_dir):
             problems.append(f"{DOC}: the table has a row `{name}`, but there is no folder core/reconplan/{name}")
+    check_module_links(root, rules, problems)
+
+
+def module_links(root):
+    """reconplan_<module> → the reconplan_* libraries its reconplan_add_module() call links."""
+    links = {}
+    for path in glob.glob(os.path.join(glob.escape(root), "core", "reconplan", "*", "CMakeLists.txt")):
+        with open(path, encoding="utf-8") as f:
+            match = re.search(r"reconplan_add_module\(\s*NAME\s+(\w+)([^)]*)\)", f.read())
+        if match:
+            links[f"reconplan_{match.group(1)}"] = set(re.findall(r"\breconplan_\w+", match.group(2)))
+    return links
+
+
+def check_module_links(root, rules, problems):
+    """A module may include only what its library links: the table and the build agree."""
+    links = module_links(root)
+
+    def linked(library, seen=()):
+        found = {library, "reconplan_core"}
+        for dependency in links.get(library, ()):
+            if dependency not in seen:
+                found |= linked(dependency, seen + (library,))
+        return found
+
+    for name in rules.order:
+        library = rules.library[name]
+        if library not in links:
+            continue
+        have = linked(library)
+        for module in sorted(rules.allowed[name]):
+            needed = rules.library.get(module)
+            if needed and needed.startswith("reconplan_") and needed not in have:
+                problems.append(
+                    f"{DOC}: the table lets `{name}` include `{module}` (in `{needed}`), but "
+                    f"core/reconplan/{name}/CMakeLists.txt does not link `{needed}` (add it to LIBS there or "
+                    "change the row)")
 
 
 def other_plugin_header(root, plugins, plugin, header):

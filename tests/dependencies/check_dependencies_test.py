@@ -116,6 +116,12 @@ class CheckDependencies(unittest.TestCase):
         self.assert_fails_with(r"the table says `trajectory` is in `reconplan_core`, core/CMakeLists\.txt builds it "
                                r"into `reconplan_trajectory`")
 
+    def test_a_row_that_the_build_does_not_link_fails(self):
+        self.edit_doc("| `trajectory` | `reconplan_trajectory` | `tour` `camera` |",
+                      "| `trajectory` | `reconplan_trajectory` | `tour` `camera` `proxy` |")
+        self.assert_fails_with(r"the table lets `trajectory` include `proxy` \(in `reconplan_proxy`\), but "
+                               r"core/reconplan/trajectory/CMakeLists\.txt does not link `reconplan_proxy`")
+
     def test_a_cited_path_that_is_not_in_the_repository_fails(self):
         self.append("docs/architecture.md", "\nSee `engine/no_such_header.h` and `no_such_file.cpp`.\n")
         self.assert_fails_with(r"docs/architecture\.md:\d+: cites `engine/no_such_header\.h`, which is not in",
