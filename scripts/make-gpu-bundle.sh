@@ -15,7 +15,8 @@
 #   --dist-dir     where the tree and the tarball go (default: dist)
 #   --jobs         parallel build jobs (default: nproc)
 #   --no-build     package an existing build tree as it is
-#   --with-checks  also bundle the GPU checks: bin/test_backend_cuda (CPU/GPU parity) and
+#   --with-checks  also bundle the GPU checks: bin/test_backend_cuda (CPU/GPU parity),
+#                  bin/test_backends (the backend contract suite) and
 #                  share/reconplan/bench/device_run.sh with its summary script (builds the tests)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -77,6 +78,8 @@ if [ "$with_checks" = 1 ]; then
   [ -x "$build_dir/bin/test_backend_cuda" ] ||
     { echo "make-gpu-bundle: --with-checks needs $build_dir/bin/test_backend_cuda (configure with RECONPLAN_BUILD_TESTS=ON, or drop --no-build)" >&2; exit 1; }
   cp "$build_dir/bin/test_backend_cuda" "$tree/bin/"
+  # The backend contract suite runs every test against every backend it finds, cuda included.
+  [ -x "$build_dir/bin/test_backends" ] && cp "$build_dir/bin/test_backends" "$tree/bin/"
   mkdir -p "$tree/share/reconplan/bench"
   cp plugins/backends/cuda/bench/device_run.sh plugins/backends/cuda/bench/summarize_plan.py "$tree/share/reconplan/bench/"
 fi

@@ -20,6 +20,17 @@
 #              speculation, 15 m with it
 #   plan-matrix 25-s paper-goth1 plans on cuda: exact vs relaxed independence, speculation on/off
 #              (where the optimize stage's time goes: scheduler activities and device syncs)
+#   contract   bin/test_backends: the backend contract suite over every backend found (cuda among them)
+#   adapt      paper-goth1 on cuda to convergence with optimizer.adapt_view_count (target 98 % at
+#              h_max) from initial networks of ~300, ~390 and 560 views, against the fixed 560 views
+#   district   the district preset (docs/real-world-inputs.md) at 0.01 and 0.1 km² on cuda, 50
+#              optimizer iterations (time and host/device memory per stage)
+#   district-1km2 the same at 1 km² (16 GiB of host memory on the cpu backend; 10 minutes or less)
+#   district-adapt 0.01 km² on cuda to convergence (<= 100 s), fixed and with adapt_view_count
+#   cpu-2core  paper-goth1 on the cpu backend as on a 2-core machine: five variants at once, each
+#              pinned to its own two cores (taskset, engine.threads=2), CPU_2CORE_FIRST (default 6)
+#              the first core used, at most CPU_2CORE_BUDGET_S (default 480) s of optimization each;
+#              runs in the background while the following steps run (wait with the step cpu-2core-wait)
 #   nsys       a 15-s relaxed plan under Nsight Systems, kernel and API summaries (if nsys exists)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)  # summarize_plan.py lies beside this script
@@ -111,6 +122,46 @@ for step in "$@"; do
         --set optimizer.independence=relaxed -o /tmp/nsys_plan
       "$nsys_bin" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/nsys" /tmp/rp_prof.nsys-rep >/dev/null 2>&1
       for f in "$out"/nsys*.csv; do echo "== $f"; head -n 16 "$f" | cut -c1-220; done ;;
+    contract)
+      if [ ! -x "$bundle/bin/test_backends" ]; then
+        echo "contract: $bundle/bin/test_backends is missing: make the bundle with --with-checks" | tee -a "$out/run.log"
+        continue
+      fi
+      run contract 240 "$bundle/bin/test_backends" --gtest_color=no
+      cp "$logs/contract.log" "$out/contract.log"
+      grep -E "^\[  (PASSED|FAILED|SKIPPED) " "$logs/contract.log"
+      grep -B2 -A12 "Failure" "$logs/contract.log" | head -80 ;;
+    adapt)  # the adaptive view count against the fixed network (both converged)
+      adapt="--set optimizer.adapt_view_count=true --set optimizer.target_fraction=0.98"
+      plan adapt_fixed560 90
+      # shellcheck disable=SC2086
+      plan adapt_from560 90 $adapt --set optimizer.removal_threshold=20 --set optimizer.max_views=560
+      # shellcheck disable=SC2086
+      plan adapt_from390 90 $adapt --set initial_views.forward_overlap=0.6 --set initial_views.side_overlap=0.655 \
+        --set optimizer.max_views=392
+      # shellcheck disable=SC2086
+      plan adapt_from300 90 $adapt --set initial_views.forward_overlap=0.6 --set initial_views.side_overlap=0.55 \
+        --set optimizer.max_views=392 ;;
+    district|district-1km2)
+      areas="0.01 0.1"
+      [ "$step" = district-1km2 ] && areas=1
+      for a in $areas; do
+        run "district_$a" 560 reconplan plan -q --set scene.preset=district --set scene.area_km2="$a" \
+          --set backend.plugin=cuda --set optimizer.max_iterations=50 --set flights.max_flight_time_s=1200 \
+          -o "/tmp/district_$a"
+        summarize "district_$a"
+        cp "/tmp/district_$a/summary.json" "$out/district_$a.summary.json" 2>/dev/null
+      done ;;
+    district-adapt)  # 0.01 km² to convergence (at most 100 s): the fixed network and the adaptive count
+      for v in fixed adapt; do
+        extra=""
+        [ "$v" = adapt ] && extra="--set optimizer.adapt_view_count=true --set optimizer.target_fraction=0.98 \
+          --set initial_views.forward_overlap=0.6 --set initial_views.side_overlap=0.6"
+        # shellcheck disable=SC2086
+        run "district_conv_$v" 200 reconplan plan -q --set scene.preset=district --set scene.area_km2=0.01 \
+          --set backend.plugin=cuda --set optimizer.max_time_s=100 $extra -o "/tmp/district_conv_$v"
+        summarize "district_conv_$v"
+      done ;;
     plan-cpu)
       run plan_cpu 200 reconplan plan -q -c "$configs/paper-goth1.yaml" --set backend.plugin=cpu \
         --set optimizer.max_time_s=120 -o /tmp/plan_cpu

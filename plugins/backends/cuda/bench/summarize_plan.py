@@ -34,6 +34,14 @@ def main():
         details.get("mean_set_size", 0.0), details.get("independence", "?"), opt.get("termination", "?")))
     print("  O {:.1f}, h>=h_max {:.2f} %, unseen {}".format(
         final.get("objective", 0.0), 100.0 * final.get("fraction_h_ge_hmax", 0.0), final.get("num_unseen", "?")))
+    initial_views = summary.get("results", {}).get("initial_views", {}).get("views", "?")
+    line = f"  views: {initial_views} initial, {opt.get('views', '?')} optimized"
+    adaptations = details.get("adaptations", [])
+    if adaptations:
+        added = sum(a.get("added", 0) for a in adaptations)
+        removed = sum(a.get("removed", 0) for a in adaptations)
+        line += f" (adaptation: {len(adaptations)} rounds, {added} added, {removed} removed)"
+    print(line)
     times = details.get("time_s", {})
     if times:
         print("  scheduler: " + ", ".join(f"{k} {v:.2f} s" for k, v in times.items()))
@@ -57,6 +65,10 @@ def main():
     if stats:
         print("  device bytes peak {:.1f} MiB, candidates/s {:.0f}".format(
             stats.get("device_bytes_peak", 0) / 2**20, stats.get("candidates_per_second", 0.0)))
+    memory = summary.get("stage_memory_mb", {})
+    if memory:
+        print("  host memory peak per stage (MiB): " + ", ".join(
+            f"{k} {v.get('peak', v) if isinstance(v, dict) else v:.0f}" for k, v in memory.items()))
     stages = summary.get("stages", {})
     if stages:
         print("  stages: " + ", ".join(f"{k} {v:.2f}" for k, v in stages.items()) +
