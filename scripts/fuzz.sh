@@ -23,7 +23,7 @@ jobs="${FUZZ_BUILD_JOBS:-$(nproc)}"
 launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 
-# The core modules that hold the readers and what they call (geometry/mesh_io, io/las_io and
+# The core modules that hold the readers and what they call (io/mesh_io and its formats, io/las_io and
 # view_io, config, proxy/cityjson_reader, scene/polygon_triangulation, ...).
 FUZZ_MODULES=(util config geometry camera scene io proxy)
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 
 #include "../io/las_writer.h"
 #include "../io/temp_dir.h"

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "fuzz_input_file.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

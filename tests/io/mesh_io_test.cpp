@@ -1,4 +1,4 @@
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "reconplan/geometry/local_frame.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "temp_dir.h"
 
 namespace reconplan {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/io/view_io.h"
 #include "temp_dir.h"
 

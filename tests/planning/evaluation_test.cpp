@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "reconplan/config/config_node.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/planning/evaluation_report.h"
 #include "reconplan/planning/svg_histogram.h"

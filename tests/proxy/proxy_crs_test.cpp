@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "reconplan/config/config_node.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/proxy/proxy_builder.h"
 #include "test_helpers.h"
 

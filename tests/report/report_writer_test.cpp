@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/report/base64.h"
 #include "reconplan/report/display_decimation.h"

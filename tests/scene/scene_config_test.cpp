@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "reconplan/config/config_node.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/scene/scene_presets.h"
 #include "reconplan/util/error.h"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "reconplan/geometry/mesh.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/geometry/triangle_bvh.h"
 
 namespace reconplan {

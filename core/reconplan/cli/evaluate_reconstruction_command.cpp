@@ -21,7 +21,7 @@
 #include "reconplan/benchmark/reconstruction_evaluation.h"
 #include "reconplan/cli/command.h"
 #include "reconplan/cli/common.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/planning/engine_session.h"
 #include "reconplan/util/error.h"

@@ -18,7 +18,7 @@
 
 #include "reconplan/cli/command.h"
 #include "reconplan/util/file_format.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/pipeline/output_directory.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/proxy/proxy_builder.h"

@@ -8,7 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reconplan/cli/command.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/scene/scene_presets.h"
 #include "reconplan/util/error.h"
 

@@ -209,7 +209,7 @@ PointCloud read_las(const std::filesystem::path& path) {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
-  // As for the other readers (mesh_io.cpp): no place on Earth lies beyond 1e8 m in any frame.
+  // As for the other readers (mesh_format_support.cpp): no place on Earth lies beyond 1e8 m in any frame.
   constexpr double kMaxCoordinateM = 1e8;
   if (!raw.empty() && std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) > kMaxCoordinateM)
     fail(path, "points reach (" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) + ", " + std::to_string(lo.z()) +

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string_view>
 
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 
 namespace reconplan {
 

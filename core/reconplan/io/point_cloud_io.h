@@ -4,7 +4,7 @@
 // float precision around the cloud's origin (PointCloud::origin, local_frame.h).
 #include <filesystem>
 
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 
 namespace reconplan {
 

@@ -12,7 +12,7 @@
 #include "reconplan/airspace/takeoff_ceiling.h"
 #include "reconplan/engine/engine_config.h"
 #include "reconplan/engine/heuristic.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/io/view_io.h"
 #include "reconplan/mission/plan_missions.h"
 #include "reconplan/optimize/optimizer.h"

@@ -12,7 +12,7 @@
 
 #include "reconplan/airspace/ground_sources.h"
 #include "reconplan/config/option_schema.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/io/point_cloud_io.h"
 #include "reconplan/proxy/cityjson_reader.h"
 #include "reconplan/proxy/dsm_io.h"

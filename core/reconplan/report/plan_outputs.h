@@ -14,7 +14,7 @@
 #include "reconplan/camera/camera.h"
 #include "reconplan/camera/view_pose.h"
 #include "reconplan/geometry/mesh.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/trajectory/trajectory.h"
 
 namespace reconplan::report {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "reconplan/config/option_schema.h"
-#include "reconplan/geometry/mesh_io.h"
+#include "reconplan/io/mesh_io.h"
 #include "reconplan/scene/mesh_refinement.h"
 #include "reconplan/scene/scene_presets.h"
 #include "reconplan/util/error.h"
