@@ -48,6 +48,9 @@ foreach(_dir IN LISTS _plugin_dirs)
   endif()
 endforeach()
 
+# Benchmark programs (bench/<area>/), after the plugins they measure.
+add_subdirectory(bench)
+
 if(RECONPLAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

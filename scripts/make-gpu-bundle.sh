@@ -78,7 +78,7 @@ if [ "$with_checks" = 1 ]; then
     { echo "make-gpu-bundle: --with-checks needs $build_dir/bin/test_backend_cuda (configure with RECONPLAN_BUILD_TESTS=ON, or drop --no-build)" >&2; exit 1; }
   cp "$build_dir/bin/test_backend_cuda" "$tree/bin/"
   mkdir -p "$tree/share/reconplan/bench"
-  cp plugins/backends/cuda/bench/device_run.sh plugins/backends/cuda/bench/summarize_plan.py "$tree/share/reconplan/bench/"
+  cp bench/cuda/device_run.sh bench/cuda/summarize_plan.py "$tree/share/reconplan/bench/"
 fi
 
 # Libraries that stay with the target system: glibc's and the NVIDIA driver's.

@@ -9,13 +9,6 @@ reconplan_add_plugin(KIND backend NAME cuda
 # Eigen is host-only in this plugin: it must not compile its CUDA half-precision support under nvcc.
 target_compile_definitions(reconplan_backend_cuda_obj PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:EIGEN_NO_CUDA>)
 
-if(RECONPLAN_HAVE_CUDA)
-  # Standalone check and benchmark of the BVH and visibility kernels (not a test).
-  add_executable(reconplan_cuda_ray_bench bench/ray_bench.cpp)
-  target_link_libraries(reconplan_cuda_ray_bench PRIVATE reconplan_backend_cuda_obj reconplan_warnings)
-  install(TARGETS reconplan_cuda_ray_bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-endif()
-
 # The parity tests load the cpu backend and the smith2018 heuristic from the build tree.
 if(TARGET test_backend_cuda)
   add_dependencies(test_backend_cuda reconplan_backend_cpu reconplan_heuristic_smith2018)

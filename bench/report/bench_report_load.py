@@ -18,8 +18,9 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_browser_test import Browser, Page  # noqa: E402  (the DevTools pipe driver)
+# The DevTools pipe driver of the report's browser test (tests/report/report_browser_test.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "report"))
+from report_browser_test import Browser, Page  # noqa: E402
 
 SIZE_M = 1000.0
 
