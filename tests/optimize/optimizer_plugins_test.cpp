@@ -1,26 +1,19 @@
 // Conformance of the optimizer plugins (as OMPL's planner conformance test): loaded through the
 // registry, defaults bind, unknown parameters are rejected, results are safe and repeatable.
+// What is specific to one plugin is tested in its folder (plugins/optimizers/<name>/).
 #include <gtest/gtest.h>
 
 #include "reconplan/config/config_node.h"
 #include "reconplan/plugin/plugin_registry.h"
 #include "reconplan/util/error.h"
+#include "plugin_registry_fixture.h"
 #include "scheduler_fixture.h"
 
 namespace reconplan {
 namespace {
 
-const PluginRegistry& registry() {
-  static const PluginRegistry r = PluginRegistry::discover();
-  return r;
-}
-
-ConfigNode section(std::initializer_list<std::pair<const char*, const char*>> entries) {
-  ConfigNode node = ConfigNode::map(SourceLocation{"test.yaml", 1, 1});
-  int line = 2;
-  for (const auto& [key, value] : entries) node.set(key, ConfigNode::scalar(value, SourceLocation{"test.yaml", line++, 3}));
-  return node;
-}
+using test::registry;
+using test::section;
 
 class OptimizerConformance : public ::testing::TestWithParam<std::string> {
  protected:
@@ -82,30 +75,6 @@ TEST_P(OptimizerConformance, ImprovesStaysSafeAndRepeats) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Plugins, OptimizerConformance, ::testing::Values("simplex", "nlopt"));
-
-TEST(NloptPlugin, UnknownAlgorithmListsTheChoices) {
-  if (!registry().find(PluginKind::Optimizer, "nlopt")) GTEST_SKIP() << "nlopt plugin not built";
-  const PluginInfo& info = registry().get(PluginKind::Optimizer, "nlopt");
-  try {
-    bind_parameters(info.schema, section({{"algorithm", "LN_FOO"}}), "optimizer 'nlopt'");
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("LN_SBPLX"), std::string::npos) << e.what();
-  }
-}
-
-TEST(SimplexPlugin, InconsistentSizesAreAConfigErrorAtTheKey) {
-  if (!registry().find(PluginKind::Optimizer, "simplex")) GTEST_SKIP() << "simplex plugin not built";
-  const PluginInfo& info = registry().get(PluginKind::Optimizer, "simplex");
-  const ParameterSet params = bind_parameters(
-      info.schema, section({{"simplex_size_fraction", "0.01"}, {"min_size_fraction", "0.05"}}), "optimizer 'simplex'");
-  try {
-    registry().create<Optimizer>("simplex", params);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("test.yaml:3"), std::string::npos) << e.what();
-  }
-}
 
 }  // namespace
 }  // namespace reconplan

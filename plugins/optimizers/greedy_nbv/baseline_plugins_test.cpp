@@ -2,6 +2,7 @@
 // they place the expected number of views, all inside the airspace, and report like optimizers.
 #include <gtest/gtest.h>
 
+#include "optimize/plugin_registry_fixture.h"
 #include "reconplan/airspace/min_distance_airspace.h"
 #include "reconplan/config/config_node.h"
 #include "reconplan/optimize/optimizer.h"
@@ -13,17 +14,8 @@
 namespace reconplan {
 namespace {
 
-const PluginRegistry& registry() {
-  static const PluginRegistry r = PluginRegistry::discover();
-  return r;
-}
-
-ConfigNode section(std::initializer_list<std::pair<const char*, const char*>> entries) {
-  ConfigNode node = ConfigNode::map(SourceLocation{"test.yaml", 1, 1});
-  int line = 2;
-  for (const auto& [key, value] : entries) node.set(key, ConfigNode::scalar(value, SourceLocation{"test.yaml", line++, 3}));
-  return node;
-}
+using test::registry;
+using test::section;
 
 /// Two blocks on a 60 × 60 m ground plane, sampled sparsely, with a nadir grid as the initial network.
 class Baselines : public ::testing::Test {

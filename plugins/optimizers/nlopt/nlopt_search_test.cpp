@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "analytic_functions.h"
+#include "optimize/analytic_functions.h"
 #include "reconplan/optimize/view_scheduler.h"
 #include "reconplan/util/error.h"
-#include "scheduler_fixture.h"
+#include "optimize/scheduler_fixture.h"
 
 namespace reconplan {
 namespace {
