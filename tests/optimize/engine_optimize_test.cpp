@@ -6,16 +6,14 @@
 #include "reconplan/config/config_node.h"
 #include "reconplan/engine/heuristic.h"
 #include "reconplan/plugin/plugin_registry.h"
+#include "plugin_registry_fixture.h"
 #include "scheduler_fixture.h"
 #include "tight_scene.h"
 
 namespace reconplan {
 namespace {
 
-const PluginRegistry& registry() {
-  static const PluginRegistry r = PluginRegistry::discover();
-  return r;
-}
+using test::registry;
 
 struct EngineRun {
   OptimizationResult result;
