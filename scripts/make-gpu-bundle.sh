@@ -81,7 +81,7 @@ if [ "$with_checks" = 1 ]; then
   # The backend contract suite runs every test against every backend it finds, cuda included.
   [ -x "$build_dir/bin/test_backends" ] && cp "$build_dir/bin/test_backends" "$tree/bin/"
   mkdir -p "$tree/share/reconplan/bench"
-  cp plugins/backends/cuda/bench/device_run.sh plugins/backends/cuda/bench/summarize_plan.py "$tree/share/reconplan/bench/"
+  cp bench/cuda/device_run.sh bench/cuda/summarize_plan.py "$tree/share/reconplan/bench/"
 fi
 
 # Libraries that stay with the target system: glibc's and the NVIDIA driver's.
