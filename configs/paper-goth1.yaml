@@ -16,4 +16,5 @@ initial_views:
 
 optimizer:
   plugin: simplex
+  max_iterations: 0           # until converged (default.yaml stops at 5,000 iterations, far short of it here)
   max_time_s: 840             # a cap: on 2 cores it converges after ~10.5 min (h >= 3 on 99.5 %; 98 % at ~6 min)

@@ -31,6 +31,16 @@ TEST(ShippedConfigs, EveryConfigLoadsAndValidates) {
   EXPECT_GE(count, 3) << "configs/ should ship the default and example configs";
 }
 
+// The paper's reference setting is documented (docs/gpu.md, the config's own comment) as run until
+// converged; default.yaml's reproducible 5,000-iteration stop would end it at ~92 % of samples at
+// h_max, so the config must lift that limit and keep only a wall-time cap.
+TEST(ShippedConfigs, PaperGoth1RunsUntilConverged) {
+  const ConfigNode root = load_config(std::filesystem::path(RECONPLAN_SOURCE_DIR) / "configs" / "paper-goth1.yaml");
+  const ConfigNode& optimizer = root.at("optimizer");
+  EXPECT_EQ(optimizer.at("max_iterations").as_int(), 0);
+  EXPECT_GT(optimizer.at("max_time_s").as_double(), 0.0);
+}
+
 TEST(ShippedConfigs, EmbeddedDefaultValidates) {
   EXPECT_NO_THROW(validate_plan_config(default_config(), registry()));
 }
