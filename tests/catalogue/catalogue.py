@@ -448,7 +448,8 @@ def run_case(reconplan, c):
             problems.append(f"killed by signal {-p.returncode}")
         if p.returncode != c["rc"]:
             problems.append(f"exit code {p.returncode}, expected {c['rc']}")
-        for bad in ("internal error", "terminate called", "Assertion", "runtime error:", "AddressSanitizer"):
+        for bad in ("internal error", "terminate called", "Assertion", "runtime error:", "AddressSanitizer",
+                    "LeakSanitizer"):
             if bad in err:
                 problems.append(f"stderr has '{bad}'")
         error_lines = [l for l in err.splitlines() if "[error]" in l]
