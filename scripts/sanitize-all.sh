@@ -31,8 +31,8 @@ ctest --preset asan-ubsan -j"$jobs" --timeout 1200 "$@" || status=$?
 tested=$(date +%s)
 
 log=build-asan/Testing/Temporary/LastTest.log
-# The reports' own first lines (a test may print "runtime error" in a message of its own).
-reports=$(grep -cE '^(==[0-9]+==ERROR: (Address|Leak)Sanitizer|.*: runtime error: )' "$log" || true)
+# The reports' first lines, also where a test quotes a child's stderr (the catalogue does).
+reports=$(grep -cE '==[0-9]+==ERROR: (Address|Leak)Sanitizer|[a-z]:[0-9]+:[0-9]+: runtime error: ' "$log" || true)
 echo
 echo "sanitize-all: build $((built - start)) s, tests $((tested - built)) s ($jobs jobs)"
 echo "sanitize-all: $(grep -cE '^[0-9]+/[0-9]+ Test: ' "$log") tests run, $reports sanitizer reports in their output"
