@@ -128,6 +128,27 @@ TEST(MeshIo, ReadsAsciiPlyWithPolygonsCommentsAndFloatColours) {
   EXPECT_EQ(mesh.vertex_colors[4], Color(128, 128, 128));
 }
 
+// fuzz_mesh found a float colour property holding NaN, next to uchar ones, converted to an integer
+// (undefined behaviour, reported by the CI stage's UBSan): NaN channels are black in either layout.
+TEST(MeshIo, NanColourChannelsAreBlack) {
+  const test::TempDir dir;
+  const std::string vertices = "0 0 0 255 nan 10.7\n1 0 0 7 8 nan\n0 1 0 1 2 3\n3 0 1 2\n";
+  const auto mixed = dir.write("mixed.ply",
+                               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nproperty uchar red\nproperty float green\nproperty float blue\n"
+                               "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + vertices);
+  const TriangleMesh m = read_mesh(mixed);
+  ASSERT_EQ(m.vertex_colors.size(), 3u);
+  EXPECT_EQ(m.vertex_colors[0], Color(255, 0, 10));
+  EXPECT_EQ(m.vertex_colors[1], Color(7, 8, 0));
+  EXPECT_EQ(m.vertex_colors[2], Color(1, 2, 3));
+
+  const auto unit = dir.write("unit.obj", "v 0 0 0 nan 1 0.5\nv 1 0 0 0 0 0\nv 0 1 0 1 1 1\nf 1 2 3\n");
+  const TriangleMesh u = read_mesh(unit);
+  ASSERT_EQ(u.vertex_colors.size(), 3u);
+  EXPECT_EQ(u.vertex_colors[0], Color(0, 255, 128));
+}
+
 TEST(MeshIo, ReadsObjFaceFormsNegativeIndicesAndPolygons) {
   const test::TempDir dir;
   const auto path = dir.write("a.obj",

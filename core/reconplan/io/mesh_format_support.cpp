@@ -85,7 +85,10 @@ std::string vertex_problem(double x, double y, double z) {
 }
 
 Color color_from_unit(double r, double g, double b) {
-  const auto channel = [](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+  // NaN is black: clamping keeps a NaN, and rounding one gives no defined integer.
+  const auto channel = [](double v) {
+    return static_cast<std::uint8_t>(std::isnan(v) ? 0 : std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+  };
   return {channel(r), channel(g), channel(b)};
 }
 

@@ -312,7 +312,12 @@ struct VertexLayout {
   }
   Color color(const PlyRow& row) const {
     if (float_colors) return color_from_unit(row.scalars[red], row.scalars[green], row.scalars[blue]);
-    const auto channel = [&](int p) { return static_cast<std::uint8_t>(std::clamp(row.scalars[p], 0.0, 255.0)); };
+    // A colour property may be declared float next to uchar ones; NaN there is black (clamping it
+    // would keep the NaN, and converting a NaN to an integer is undefined: found by fuzz_mesh).
+    const auto channel = [&](int p) {
+      const double v = row.scalars[p];
+      return static_cast<std::uint8_t>(std::isnan(v) ? 0.0 : std::clamp(v, 0.0, 255.0));
+    };
     return {channel(red), channel(green), channel(blue)};
   }
 };
