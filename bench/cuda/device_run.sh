@@ -67,17 +67,20 @@ plan() {  # plan NAME MAX_TIME_S [--set ...]: the paper-goth1 plan on cuda
     --set optimizer.max_time_s="$budget" "$@" -o "/tmp/$name"
   summarize "$name"
 }
+gtest() {  # gtest NAME BINARY: a GoogleTest binary of the bundle (--with-checks); its log to $out
+  local name=$1 binary=$bundle/bin/$2
+  if [ ! -x "$binary" ]; then
+    echo "$name: $binary is missing: make the bundle with --with-checks" | tee -a "$out/run.log"
+    return
+  fi
+  run "$name" 240 "$binary" --gtest_color=no
+  cp "$logs/$name.log" "$out/$name.log"
+  grep -E "^\[  (PASSED|FAILED|SKIPPED) |^O: |^candidates: " "$logs/$name.log"
+  grep -B2 -A12 "Failure" "$logs/$name.log" | grep -v "^\[20" | head -120
+}
 for step in "$@"; do
   case "$step" in
-    tests)
-      if [ ! -x "$bundle/bin/test_backend_cuda" ]; then
-        echo "tests: $bundle/bin/test_backend_cuda is missing: make the bundle with --with-checks" | tee -a "$out/run.log"
-        continue
-      fi
-      run tests 240 "$bundle/bin/test_backend_cuda" --gtest_color=no
-      cp "$logs/tests.log" "$out/tests.log"
-      grep -E "^\[  (PASSED|FAILED|SKIPPED) |^O: |^candidates: " "$logs/tests.log"
-      grep -B2 -A12 "Failure" "$logs/tests.log" | grep -v "^\[20" | head -120 ;;
+    tests) gtest tests test_backend_cuda ;;
     rays) run rays 240 reconplan_cuda_ray_bench --triangles 1000000 --reps 5 ;;
     engine)
       run engine_cuda 240 reconplan bench-engine --scene goth1-dense --backend cuda --batch 512 --moves 20 \
@@ -122,15 +125,7 @@ for step in "$@"; do
         --set optimizer.independence=relaxed -o /tmp/nsys_plan
       "$nsys_bin" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/nsys" /tmp/rp_prof.nsys-rep >/dev/null 2>&1
       for f in "$out"/nsys*.csv; do echo "== $f"; head -n 16 "$f" | cut -c1-220; done ;;
-    contract)
-      if [ ! -x "$bundle/bin/test_backends" ]; then
-        echo "contract: $bundle/bin/test_backends is missing: make the bundle with --with-checks" | tee -a "$out/run.log"
-        continue
-      fi
-      run contract 240 "$bundle/bin/test_backends" --gtest_color=no
-      cp "$logs/contract.log" "$out/contract.log"
-      grep -E "^\[  (PASSED|FAILED|SKIPPED) " "$logs/contract.log"
-      grep -B2 -A12 "Failure" "$logs/contract.log" | head -80 ;;
+    contract) gtest contract test_backends ;;
     adapt)  # the adaptive view count against the fixed network (both converged)
       adapt="--set optimizer.adapt_view_count=true --set optimizer.target_fraction=0.98"
       plan adapt_fixed560 90
