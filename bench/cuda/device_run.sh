@@ -157,6 +157,26 @@ for step in "$@"; do
           --set backend.plugin=cuda --set optimizer.max_time_s=100 $extra -o "/tmp/district_conv_$v"
         summarize "district_conv_$v"
       done ;;
+    cpu-2core)  # five cpu schedules of paper-goth1 at once, each on two cores of its own
+      first=${CPU_2CORE_FIRST:-6}
+      budget=${CPU_2CORE_BUDGET_S:-480}
+      k=0
+      cpu2_pids=""
+      for variant in exact_search:exact:search exact_keep:exact:keep relaxed_search:relaxed:search \
+        relaxed_keep:relaxed:keep exact_search_2steps:exact:search:2; do
+        IFS=: read -r name independence orientation steps <<<"$variant"
+        cores="$((first + 2 * k)),$((first + 2 * k + 1))"
+        run "cpu2_$name" $((budget + 120)) taskset -c "$cores" reconplan plan -q -c "$configs/paper-goth1.yaml" \
+          --set backend.plugin=cpu --set engine.threads=2 --set optimizer.max_time_s="$budget" \
+          --set optimizer.independence="$independence" --set optimizer.reevaluated_orientation="$orientation" \
+          --set optimizer.steps_per_round="${steps:-1}" -o "/tmp/cpu2_$name" &
+        cpu2_pids="$cpu2_pids $!"
+        k=$((k + 1))
+      done ;;
+    cpu-2core-wait)  # waits for the cpu-2core runs and summarizes them
+      # shellcheck disable=SC2086
+      [ -n "${cpu2_pids:-}" ] && wait $cpu2_pids
+      for d in /tmp/cpu2_*/; do [ -f "$d/summary.json" ] && summarize "$(basename "$d")"; done ;;
     plan-cpu)
       run plan_cpu 200 reconplan plan -q -c "$configs/paper-goth1.yaml" --set backend.plugin=cpu \
         --set optimizer.max_time_s=120 -o /tmp/plan_cpu
