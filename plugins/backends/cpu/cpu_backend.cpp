@@ -103,6 +103,21 @@ std::string CpuBackend::description() const {
          (single_rays_ ? "single rays" : "coherent streams") + "), " + std::to_string(threads) + " threads";
 }
 
+const float* CpuBackend::MovingCursor::find(std::uint32_t s) {
+  if (!moving_) return nullptr;
+  const std::vector<std::uint32_t>& ids = moving_->samples;
+  if (s < last_) pos_ = 0;  // not ascending: search from the start
+  last_ = s;
+  // Gallop: the first entry >= s lies in (pos_ + step / 2, pos_ + step] for the first step that
+  // reaches it.
+  std::size_t step = 1;
+  while (pos_ + step < ids.size() && ids[pos_ + step - 1] < s) step *= 2;
+  const auto begin = ids.begin() + static_cast<std::ptrdiff_t>(pos_ + step / 2);
+  const auto end = ids.begin() + static_cast<std::ptrdiff_t>(std::min(pos_ + step, ids.size()));
+  pos_ = static_cast<std::size_t>(std::lower_bound(begin, end, s) - ids.begin());
+  return pos_ < ids.size() && ids[pos_] == s ? &moving_->h_without[pos_] : nullptr;
+}
+
 CpuBackend::Filter CpuBackend::frustum_filter(const ViewPose& pose) const {
   Filter f;
   f.centre = pose.position.cast<float>();
@@ -168,12 +183,13 @@ std::vector<std::uint32_t> CpuBackend::gather_visible(const Filter& f, std::vect
     for (std::size_t chunk = r.begin(); chunk < r.end(); ++chunk) {
       ids.clear();
       rays.clear();
+      MovingCursor without_moving(moving);
       for (std::uint32_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
         const std::uint32_t c = kept[i];
         for (std::uint32_t s = grid_->cell_begin(c); s < grid_->cell_end(c); ++s) {
           if (open_only && !sample_is_open(h_[s], h_max)) {
             // Saturated, unless only the moving view keeps it there (the state without it decides).
-            const float* without = moving ? moving->find(s) : nullptr;
+            const float* without = without_moving.find(s);
             if (!without || !sample_is_open(*without, h_max)) continue;
           }
           float dist;
@@ -398,10 +414,11 @@ CandidateResult CpuBackend::evaluate_one(const CandidateQuery& q, const MovingVi
     dx[k] = (p[0] - c[0]) * inv, dy[k] = (p[1] - c[1]) * inv, dz[k] = (p[2] - c[2]) * inv;
   }
   scene().heuristic->ray_gains(store_.view(), queries, gain);
+  MovingCursor without_moving(moving);  // (ids ascend: gather_visible keeps the samples' order)
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const std::uint32_t s = ids[k];
     SampleState state{h_[s], store_.count(s)};
-    if (const float* without = moving ? moving->find(s) : nullptr) state = {*without, state.count - 1};
+    if (const float* without = without_moving.find(s)) state = {*without, state.count - 1};
     gain[k] = addition_gain(state.h, state.count, gain[k], objective_params_);
   }
   const GainDirections dirs{dx, dy, dz, gain};

@@ -73,6 +73,20 @@ class CpuBackend final : public BackendBase {
       return it == samples.end() || *it != s ? nullptr : &h_without[static_cast<std::size_t>(it - samples.begin())];
     }
   };
+  /// MovingView::find for ascending sample ids (a chunk's cells are ascending and so are their
+  /// samples): galloping from the previous position, so a pass over a chunk costs about one step
+  /// per sample instead of a binary search each (which was 14 % of a goth1 plan on the cpu). Ids
+  /// that go backwards fall back to a full search, so any order stays correct.
+  class MovingCursor {
+   public:
+    explicit MovingCursor(const MovingView* moving) : moving_(moving) {}
+    const float* find(std::uint32_t s);
+
+   private:
+    const MovingView* moving_;
+    std::size_t pos_ = 0;        ///< first entry not below the last id asked for
+    std::uint32_t last_ = 0;
+  };
   MovingView prepare_moving_view(std::uint32_t id) const;
 
   struct Filter {
