@@ -149,6 +149,22 @@ TEST(MeshIo, NanColourChannelsAreBlack) {
   EXPECT_EQ(u.vertex_colors[0], Color(0, 255, 128));
 }
 
+// Found by fuzz_mesh: an ascii PLY may write 3.3e88 or inf where its header says int; the out-of-range
+// face index was converted to an integer for the error message (undefined behaviour, UBSan). Integer
+// values outside their PLY type are now an error naming the value and the type.
+TEST(MeshIo, AsciiPlyIntegersOutsideTheirTypeAreRejected) {
+  const test::TempDir dir;
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 0\n0 1 0\n";
+  for (const std::string face : {"3 0 1 3.33e88", "3 0 1 inf", "3 0 1 -inf", "3 0 1 2147483648", "300 0 1 2"}) {
+    const auto path = dir.write("big.ply", header + face + "\n");
+    const std::string message = input_error_of([&] { read_mesh(path); });
+    EXPECT_TRUE(contains(message, "outside the range of PLY type")) << face << ": " << message;
+    EXPECT_TRUE(contains(message, "big.ply")) << message;
+  }
+}
+
 TEST(MeshIo, ReadsObjFaceFormsNegativeIndicesAndPolygons) {
   const test::TempDir dir;
   const auto path = dir.write("a.obj",

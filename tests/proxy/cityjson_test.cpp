@@ -118,6 +118,24 @@ TEST(CityJson, ModelsWithoutBuildingsAreRejected) {
   EXPECT_THROW(read_cityjson(dir.write("index.json", bad_index)), InputError);
 }
 
+// Found by fuzz_cityjson: a float index (2e67) was converted to an integer (undefined behaviour,
+// UBSan) before the range check. Floats, negative and huge indices are each one InputError.
+TEST(CityJson, NonIntegerVertexIndicesAreRejected) {
+  testing::ScratchDir dir;
+  for (const std::string index : {"2e67", "1.0", "-1", "18446744073709551615", "\"1\""}) {
+    const std::string model = R"({"type": "CityJSON", "version": "2.0", "CityObjects": {"b": {"type": "Building",
+      "geometry": [{"type": "MultiSurface", "lod": "1", "boundaries": [[[0, 1, )" + index +
+                              R"(]]]}]}}, "vertices": [[0,0,0],[1,0,0],[0,1,0]]})";
+    try {
+      read_cityjson(dir.write("index.json", model));
+      ADD_FAILURE() << "index " << index << " must be rejected";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("index.json"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("vertex index"), std::string::npos) << e.what();
+    }
+  }
+}
+
 std::filesystem::path sample_file(const std::string& name) {
   return std::filesystem::path(RECONPLAN_SOURCE_DIR) / "tests" / "data" / "cityjson" / name;
 }

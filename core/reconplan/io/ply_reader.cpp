@@ -43,6 +43,23 @@ std::size_t ply_type_size(PlyType type) {
 
 bool ply_type_is_float(PlyType type) { return type == PlyType::Float32 || type == PlyType::Float64; }
 
+/// The values an integer PLY type holds (a binary file cannot exceed them; an ascii one can).
+std::pair<double, double> ply_integer_range(PlyType type) {
+  switch (type) {
+    case PlyType::Int8: return {-128.0, 127.0};
+    case PlyType::UInt8: return {0.0, 255.0};
+    case PlyType::Int16: return {-32768.0, 32767.0};
+    case PlyType::UInt16: return {0.0, 65535.0};
+    case PlyType::Int32: return {-2147483648.0, 2147483647.0};
+    default: return {0.0, 4294967295.0};  // UInt32
+  }
+}
+
+const char* ply_type_name(PlyType type) {
+  static const char* const names[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double"};
+  return names[static_cast<int>(type)];
+}
+
 struct PlyProperty {
   std::string name;
   PlyType type = PlyType::Float32;  // of the values
@@ -169,8 +186,14 @@ class AsciiPlySource {
     while (pos_ < data_.size() && !is_space(data_[pos_])) ++pos_;
     const std::string_view token(data_.data() + start, pos_ - start);
     if (!parse_number(token, value)) return quoted(token) + " is not a number";
-    if (!ply_type_is_float(type) && value != std::floor(value)) {
-      return quoted(token) + " is not an integer";
+    if (!ply_type_is_float(type)) {
+      if (value != std::floor(value)) return quoted(token) + " is not an integer";
+      // In range, so that every later conversion to an integer is defined (an ascii file can say
+      // 1e88 or inf where a binary one cannot).
+      const auto [lowest, highest] = ply_integer_range(type);
+      if (!(value >= lowest && value <= highest)) {
+        return quoted(token) + " is outside the range of PLY type " + ply_type_name(type);
+      }
     }
     return {};
   }

@@ -242,10 +242,14 @@ class Reader {
     for (const json& ring : surface) {
       std::vector<int> r;
       for (const json& index : ring) {
-        const long k = index.get<long>();
-        if (k < 0 || k >= static_cast<long>(vertices_.size()))
-          fail("object " + id + ": vertex index " + std::to_string(k) + " out of range (" +
-               std::to_string(vertices_.size()) + " vertices)");
+        // A JSON integer in range: converting a float such as 2e67 would be undefined behaviour.
+        const bool in_range = index.is_number_unsigned() ? index.get<std::uint64_t>() < vertices_.size()
+                              : index.is_number_integer() && index.get<std::int64_t>() >= 0 &&
+                                    static_cast<std::uint64_t>(index.get<std::int64_t>()) < vertices_.size();
+        if (!in_range)
+          fail("object " + id + ": vertex index " + index.dump() + " out of range (" +
+               std::to_string(vertices_.size()) + " vertices; CityJSON boundaries hold integer indices)");
+        const auto k = static_cast<std::size_t>(index.get<std::uint64_t>());
         if (r.empty() || vertices_[r.back()] != vertices_[k]) r.push_back(static_cast<int>(k));
       }
       while (r.size() > 1 && vertices_[r.front()] == vertices_[r.back()]) r.pop_back();
