@@ -19,7 +19,8 @@ struct FrustumShape {
 
 /// True if the camera-frame direction (x, y, z) (need not be unit) lies inside the frustum.
 RECONPLAN_HD bool in_frustum(float x, float y, float z, FrustumShape f) {
-  return z > 0.0f && fabsf(x) <= z * f.tan_half_width && fabsf(y) <= z * f.tan_half_height;
+  // `&`, not `&&`: no branches, so that loops over many directions vectorize (same result).
+  return (z > 0.0f) & (fabsf(x) <= z * f.tan_half_width) & (fabsf(y) <= z * f.tan_half_height);
 }
 
 /// The frustum of `camera` with both field-of-view angles reduced by `margin_deg`. Throws

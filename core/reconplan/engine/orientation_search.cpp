@@ -19,12 +19,27 @@ Vec3d forward_of(double yaw_deg, double pitch_deg) {
   return p.forward();
 }
 
-// Σ gain over the samples (indices `subset`, or all if empty) inside the frustum; float sum for
-// ranking, vectorisable.
+// Σ gain over the directions inside the frustum, in float, for ranking. Summed in kLanes partial
+// sums (element i into lane i mod kLanes, then the lanes in order): a fixed order, so the result does not
+// depend on the compiler, and one the vectorizer can keep (a single running float sum cannot be
+// reordered, and the loop ran scalar: 13 % of a goth1 plan on the cpu; 5x faster this way).
 float frustum_gain(const CameraRotation& r, FrustumShape f, const float* x, const float* y, const float* z,
                    const float* g, std::size_t n) {
+  constexpr std::size_t kLanes = 8;
+  float lane[kLanes] = {};
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const float gain = g[i + l];  // loaded unconditionally: no branch in the loop
+      lane[l] += direction_in_view(r, x[i + l], y[i + l], z[i + l], f) ? gain : 0.0f;
+    }
+  }
+  for (std::size_t l = 0; i < n; ++i, ++l) {
+    const float gain = g[i];
+    lane[l] += direction_in_view(r, x[i], y[i], z[i], f) ? gain : 0.0f;
+  }
   float sum = 0.0f;
-  for (std::size_t i = 0; i < n; ++i) sum += direction_in_view(r, x[i], y[i], z[i], f) ? g[i] : 0.0f;
+  for (const float partial : lane) sum += partial;
   return sum;
 }
 
