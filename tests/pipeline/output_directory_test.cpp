@@ -45,6 +45,27 @@ TEST(StagedOutputDirectory, CommitReplacesTheEarlierRunAndDropsItsStaleFiles) {
   EXPECT_FALSE(fs::exists(dir / ".plan.incomplete"));
 }
 
+TEST(StagedOutputDirectory, FailedRunRemovesTheParentsItCreatedButNoOthers) {
+  const test::TempDir dir;
+  { StagedOutputDirectory failing(dir / "out" / "city" / "plan"); }  // e.g. a mistyped input
+  EXPECT_FALSE(fs::exists(dir / "out")) << "a failed run left the parents it created";
+  EXPECT_TRUE(fs::is_directory(dir / ".")) << "a parent that existed before was removed";
+
+  fs::create_directories(dir / "kept");
+  {
+    StagedOutputDirectory failing(dir / "kept" / "new" / "plan");
+    write(dir / "kept" / "new" / "notes.txt", "written by someone else meanwhile");
+  }
+  EXPECT_TRUE(fs::exists(dir / "kept" / "new" / "notes.txt")) << "a parent that is not empty must stay";
+
+  {
+    StagedOutputDirectory complete(dir / "done" / "plan");
+    write(complete.staging() / "summary.json", "{}");
+    complete.commit();
+  }
+  EXPECT_TRUE(fs::exists(dir / "done" / "plan" / "summary.json"));
+}
+
 TEST(StagedOutputDirectory, FailedRunLeavesTheEarlierOutputAndNoStaging) {
   const test::TempDir dir;
   const fs::path out = dir / "plan";

@@ -88,6 +88,10 @@ proxy::ProxySource source_of(const ProxyCommandOptions& o) {
   }
   const std::string ext = lower(std::filesystem::path(o.input).extension().string());
   if (ext == ".json" || ext == ".cityjson") return proxy::ProxySource::CityJson;
+  // Content not recognised: the extension's reader says what is wrong ("not a PLY file ..."),
+  // rather than GDAL saying it cannot read a raster.
+  if (ext == ".ply" || ext == ".las" || ext == ".laz") return proxy::ProxySource::PointCloud;
+  if (ext == ".obj" || ext == ".off") return proxy::ProxySource::Mesh;
   return proxy::ProxySource::Dsm;  // GeoTIFF and every other raster format GDAL reads
 }
 

@@ -84,6 +84,12 @@ StagedOutputDirectory::StagedOutputDirectory(fs::path target, std::string marker
                      "with -o DIR / output_dir");
   }
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  // The parents this run creates, outermost first: a run that fails removes them again (when still
+  // empty), so a mistyped input leaves no empty out/... behind.
+  for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_parents_.insert(created_parents_.begin(), p);
+    if (!p.has_parent_path() || p.parent_path() == p) break;
+  }
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent)) {
     throw InputError("cannot create the output directory '" + target_.string() + "': " +
@@ -128,6 +134,12 @@ StagedOutputDirectory::~StagedOutputDirectory() {
     // fresh file).
     ::unlink(lock_path_.c_str());
     ::close(lock_fd_);
+  }
+  if (!done_) {
+    std::error_code ec;
+    for (auto it = created_parents_.rbegin(); it != created_parents_.rend(); ++it) {
+      if (!fs::remove(*it, ec)) break;  // not empty (or gone): it and its parents stay
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 // Used by every command that writes a directory: plan, evaluate, proxy, export.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -52,6 +53,7 @@ class StagedOutputDirectory {
 
  private:
   std::filesystem::path target_, staging_, lock_path_;
+  std::vector<std::filesystem::path> created_parents_;  ///< outermost first; removed again on failure
   int lock_fd_ = -1;
   bool done_ = false;
 };
