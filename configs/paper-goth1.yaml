@@ -17,4 +17,6 @@ initial_views:
 optimizer:
   plugin: simplex
   max_iterations: 0           # until converged (default.yaml stops at 5,000 iterations, far short of it here)
-  max_time_s: 840             # a cap: on 2 cores it converges after ~10.5 min (h >= 3 on 99.5 %; 98 % at ~6 min)
+  # A cap, far enough to converge on two cores: on the 2-core development machine (2026-12-18, before
+  # the -17 % engine changes of that day) 98 % after 9 min and 98.95 % at 14 min, not yet converged.
+  max_time_s: 1800

@@ -391,7 +391,9 @@ TEST_P(BackendContract, FiguresAgreeWithTheState) {
   EXPECT_NEAR(p.fraction_h_ge_hmax, f.fraction_h_ge_hmax, 1e-9);
   for (std::size_t s = 0; s < h.size(); ++s) {
     EXPECT_GE(h[s], 0.0f);
-    if (counts[s] < 2) EXPECT_EQ(h[s], 0.0f) << "sample " << s << " has no pair of views";
+    if (counts[s] < 2) {
+      EXPECT_EQ(h[s], 0.0f) << "sample " << s << " has no pair of views";
+    }
   }
 }
 
@@ -413,7 +415,7 @@ TEST_P(BackendContract, VisibleSamplesAreSortedWithinReachAndFacing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, BackendContract, ::testing::ValuesIn(backend_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& backend) { return backend.param; });
 
 }  // namespace
 }  // namespace reconplan
