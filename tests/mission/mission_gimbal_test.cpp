@@ -78,22 +78,27 @@ TEST(MissionGimbal, NoPitchOutsideTheGimbalRangeInAnyFile) {
   for (const fs::path& file : summary.files) {
     const std::string name = file.filename().string();
     const std::string where = file.string();
+    // Parsed into a named value: a range-for over a member of a temporary json reads freed memory
+    // (the temporary dies before the loop body; ASan found it here).
+    const std::string ext = file.extension().string();
+    const nlohmann::json doc =
+        ext == ".json" || ext == ".plan" || ext == ".geojson" ? nlohmann::json::parse(read_text(file)) : nlohmann::json();
     if (name == "views.csv" || name == "trajectory.csv") {
       const auto rows = csv_rows(file);
       const std::size_t c = column(rows.at(0), "pitch_deg");
       for (std::size_t i = 1; i < rows.size(); ++i) check(std::stod(rows[i].at(c)), where);
       formats.insert(name);
     } else if (name == "views.json") {
-      for (const auto& v : nlohmann::json::parse(read_text(file)).at("views")) check(v.at("pitch_deg"), where);
+      for (const auto& v : doc.at("views")) check(v.at("pitch_deg"), where);
       formats.insert(name);
     } else if (name == "trajectory.json") {
-      for (const auto& f : nlohmann::json::parse(read_text(file)).at("flights")) {
+      for (const auto& f : doc.at("flights")) {
         for (const auto& w : f.at("waypoints")) check(w.at("pitch_deg"), where);
         for (const auto& s : f.at("samples")) check(s.at(4), where);
       }
       formats.insert(name);
     } else if (file.extension() == ".plan") {
-      for (const auto& item : nlohmann::json::parse(read_text(file)).at("mission").at("items")) {
+      for (const auto& item : doc.at("mission").at("items")) {
         const int c = item.at("command");
         if (c == mav::kCmdDoGimbalManagerPitchYaw || c == mav::kCmdDoMountControl) check(item.at("params")[0], where);
       }
@@ -106,7 +111,7 @@ TEST(MissionGimbal, NoPitchOutsideTheGimbalRangeInAnyFile) {
       }
       formats.insert(name);
     } else if (name == "mission.geojson") {
-      for (const auto& feature : nlohmann::json::parse(read_text(file)).at("features")) {
+      for (const auto& feature : doc.at("features")) {
         if (feature.at("properties").contains("pitch_deg")) check(feature.at("properties").at("pitch_deg"), where);
       }
       formats.insert(name);
