@@ -118,6 +118,21 @@ TEST(CityJson, ModelsWithoutBuildingsAreRejected) {
   EXPECT_THROW(read_cityjson(dir.write("index.json", bad_index)), InputError);
 }
 
+// Found by fuzz_cityjson: a selected object type whose polygons were all degenerate had no triangle
+// count, and the summary's log line threw std::out_of_range (an "internal error" for a bad file).
+TEST(CityJson, ATypeWithOnlyDegeneratePolygonsCountsZeroTriangles) {
+  testing::ScratchDir dir;
+  const std::string model = R"({"type": "CityJSON", "version": "1.1", "CityObjects": {
+      "b1": {"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" +
+                            box_boundaries(0) + R"(}]},
+      "w1": {"type": "WaterBody", "geometry": [{"type": "MultiSurface", "lod": "1", "boundaries": [[[0, 1, 0]]]}]}},
+      "vertices": [)" + box_vertices(0, 0, 6) + "]}";
+  const CityModel m = read_cityjson(dir.write("degenerate.json", model));
+  EXPECT_EQ(m.objects_by_type.at("WaterBody"), 1u);
+  EXPECT_EQ(m.triangles_by_type.at("WaterBody"), 0u);
+  EXPECT_GT(m.triangles_by_type.at("Building"), 0u);
+}
+
 // Found by fuzz_cityjson: a float index (2e67) was converted to an integer (undefined behaviour,
 // UBSan) before the range check. Floats, negative and huge indices are each one InputError.
 TEST(CityJson, NonIntegerVertexIndicesAreRejected) {

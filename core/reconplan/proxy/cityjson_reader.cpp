@@ -186,7 +186,12 @@ class Reader {
     for (const auto& s : selected_)
       if (is_target(s.type)) used.insert(*s.id);
     model_.buildings = used.size();
-    for (const auto& s : selected_) ++model_.objects_by_type[type_names_[s.type]];
+    for (const auto& s : selected_) {
+      ++model_.objects_by_type[type_names_[s.type]];
+      // Every selected type has a triangle count, 0 where all its polygons were degenerate (found
+      // by fuzz_cityjson: log_types() then threw std::out_of_range from map::at).
+      model_.triangles_by_type.try_emplace(type_names_[s.type], 0);
+    }
     model_.has_terrain = model_.objects_by_type.count("TINRelief") > 0;
   }
 
