@@ -133,6 +133,26 @@ TEST(CityJson, ATypeWithOnlyDegeneratePolygonsCountsZeroTriangles) {
   EXPECT_GT(m.triangles_by_type.at("Building"), 0u);
 }
 
+// Found by fuzz_cityjson: a CityObject that is a number made json::value() throw type_error (an
+// "internal error"). Members of the wrong JSON type are skipped or named in an InputError.
+TEST(CityJson, MembersOfTheWrongJsonTypeAreSkippedOrRejected) {
+  testing::ScratchDir dir;
+  const std::string building = R"("b1": {"type": "Building", "geometry": [7, {"type": "Solid", "lod": "1", "boundaries": )" +
+                               box_boundaries(0) + "}]}";
+  const std::string vertices = R"(, "vertices": [)" + box_vertices(0, 0, 6) + "]}";
+  const CityModel m = read_cityjson(dir.write(
+      "odd.json", R"({"type": "CityJSON", "version": "1.1", "CityObjects": {"x": 3.5, "y": {"type": 4}, )" + building +
+                      "}" + vertices));
+  EXPECT_EQ(m.buildings, 1u);
+  EXPECT_GT(m.triangles_by_type.at("Building"), 0u);
+  EXPECT_THROW(read_cityjson(dir.write("version.json", R"({"type": "CityJSON", "version": 2, "CityObjects": {)" +
+                                                           building + "}" + vertices)),
+               InputError);
+  EXPECT_THROW(read_cityjson(dir.write("type.json", R"({"type": 1, "version": "1.1", "CityObjects": {)" + building + "}" +
+                                                        vertices)),
+               InputError);
+}
+
 // Found by fuzz_cityjson: a float index (2e67) was converted to an integer (undefined behaviour,
 // UBSan) before the range check. Floats, negative and huge indices are each one InputError.
 TEST(CityJson, NonIntegerVertexIndicesAreRejected) {

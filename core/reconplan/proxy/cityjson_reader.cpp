@@ -18,6 +18,14 @@ namespace {
 
 using nlohmann::json;
 
+/// The string member `key` of `j`, or "" where j is not an object or the member is missing or not
+/// a string (json::value() throws on both; found by fuzz_cityjson: a CityObject that was a number).
+std::string string_member(const json& j, const char* key) {
+  if (!j.is_object()) return "";
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 std::string lod_text(const json& geometry) {
   const auto it = geometry.find("lod");
   if (it == geometry.end()) return "";
@@ -50,7 +58,7 @@ class Reader {
 
   CityModel read() {
     const json doc = parse();
-    model_.version = doc.value("version", std::string());
+    model_.version = string_member(doc, "version");
     if (model_.version.empty() || !(model_.version.rfind("1.", 0) == 0 || model_.version.rfind("2.", 0) == 0))
       fail("unsupported CityJSON version '" + model_.version + "' (1.0, 1.1 and 2.0 are supported)");
     read_reference_system(doc);
@@ -91,7 +99,7 @@ class Reader {
     } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
       fail(std::string("invalid JSON: ") + e.what());
     }
-    if (!doc.is_object() || doc.value("type", std::string()) != "CityJSON")
+    if (!doc.is_object() || string_member(doc, "type") != "CityJSON")
       fail("not a CityJSON file (the top-level \"type\" must be \"CityJSON\")");
     return doc;
   }
@@ -146,7 +154,7 @@ class Reader {
     std::map<std::string, std::size_t> types_present;
     std::size_t targets = 0;
     for (const auto& [id, object] : objects.items()) {
-      const std::string type = object.value("type", std::string());
+      const std::string type = string_member(object, "type");
       ++types_present[type];
       const bool target = is_target_type(type, options_.targets);
       targets += target;
@@ -216,7 +224,7 @@ class Reader {
   }
 
   void triangulate_geometry(const json& geometry, const std::string& id) {
-    const std::string type = geometry.value("type", std::string());
+    const std::string type = string_member(geometry, "type");
     const auto boundaries = geometry.find("boundaries");
     if (boundaries == geometry.end()) {
       ++model_.skipped_geometries;
