@@ -255,10 +255,9 @@ class Reader {
     for (const json& ring : surface) {
       std::vector<int> r;
       for (const json& index : ring) {
-        // A JSON integer in range: converting a float such as 2e67 would be undefined behaviour.
-        const bool in_range = index.is_number_unsigned() ? index.get<std::uint64_t>() < vertices_.size()
-                              : index.is_number_integer() && index.get<std::int64_t>() >= 0 &&
-                                    static_cast<std::uint64_t>(index.get<std::int64_t>()) < vertices_.size();
+        // A non-negative JSON integer in range (nlohmann parses those as unsigned; negative ones
+        // and floats are not): converting a float such as 2e67 would be undefined behaviour.
+        const bool in_range = index.is_number_unsigned() && index.get<std::uint64_t>() < vertices_.size();
         if (!in_range)
           fail("object " + id + ": vertex index " + index.dump() + " out of range (" +
                std::to_string(vertices_.size()) + " vertices; CityJSON boundaries hold integer indices)");

@@ -108,8 +108,8 @@ const float* CpuBackend::MovingCursor::find(std::uint32_t s) {
   const std::vector<std::uint32_t>& ids = moving_->samples;
   if (s < last_) pos_ = 0;  // not ascending: search from the start
   last_ = s;
-  // Gallop: the first entry >= s lies in (pos_ + step / 2, pos_ + step] for the first step that
-  // reaches it.
+  // Gallop: the first entry >= s lies in [pos_ + step / 2, pos_ + step) for the first step whose
+  // last entry, ids[pos_ + step - 1], is not below s.
   std::size_t step = 1;
   while (pos_ + step < ids.size() && ids[pos_ + step - 1] < s) step *= 2;
   const auto begin = ids.begin() + static_cast<std::ptrdiff_t>(pos_ + step / 2);
@@ -375,7 +375,7 @@ CpuBackend::MovingView CpuBackend::prepare_moving_view(std::uint32_t id) const {
   m.id = id;
   const std::vector<std::uint32_t>& samples = view_samples_[id];
   const std::vector<float> delta_h = h_changes(samples, store_.rays_of(samples, id));
-  if (!std::is_sorted(samples.begin(), samples.end()))  // MovingView::find searches them
+  if (!std::is_sorted(samples.begin(), samples.end()))  // MovingCursor searches them
     throw Error("cpu backend: view " + std::to_string(id) + "'s samples are not in ascending order (a bug)");
   m.samples = samples;
   m.h_without.resize(samples.size());

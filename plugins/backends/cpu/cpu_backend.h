@@ -61,22 +61,18 @@ class CpuBackend final : public BackendBase {
   /// at h_max (open without it, so the candidate's cell and sample culling must keep them).
   struct MovingView {
     std::uint32_t id = kNoView;
-    /// The samples it sees, ascending (its view record's list). A lookup by binary search, not an
+    /// The samples it sees, ascending (its view record's list). Searched (MovingCursor), not an
     /// array over all samples: a round prepares tens of moving views at once, and per-sample
     /// arrays of a city's 60 M samples would take gigabytes each.
     std::vector<std::uint32_t> samples;
     std::vector<float> h_without;          ///< per entry of samples
     std::vector<std::uint8_t> opens_cell;  ///< per grid cell: holds a sample open only without the view
-    /// h without the view, or nullptr if it does not see s.
-    const float* find(std::uint32_t s) const {
-      const auto it = std::lower_bound(samples.begin(), samples.end(), s);
-      return it == samples.end() || *it != s ? nullptr : &h_without[static_cast<std::size_t>(it - samples.begin())];
-    }
   };
-  /// MovingView::find for ascending sample ids (a chunk's cells are ascending and so are their
-  /// samples): galloping from the previous position, so a pass over a chunk costs about one step
-  /// per sample instead of a binary search each (which was 14 % of a goth1 plan on the cpu). Ids
-  /// that go backwards fall back to a full search, so any order stays correct.
+  /// A moving view's h without it at sample s (nullptr if the view does not see s), for ascending
+  /// ids (a chunk's cells are ascending and so are their samples): galloping from the previous
+  /// position, so a pass over a chunk costs about one step per sample instead of a binary search
+  /// each (which was 14 % of a goth1 plan on the cpu). Ids that go backwards restart the search
+  /// from the first entry, so any order stays correct.
   class MovingCursor {
    public:
     explicit MovingCursor(const MovingView* moving) : moving_(moving) {}
