@@ -10,8 +10,9 @@ lists single includes that break the rule on purpose, each with its reason.
 
 Checked:
   - every `#include "reconplan/..."` / `<reconplan/...>` in core/, plugins/, bench/ (if
-    present) and any other plugin folder (one whose CMakeLists.txt calls reconplan_add_plugin)
-    names a module the including folder may include;
+    present), tests/ and the plugin folders under tests/ (one whose CMakeLists.txt calls
+    reconplan_add_plugin) names a module the including folder may include;
+  - the suite under tests/ (outside those plugin folders) includes no plugin's files;
   - no plugin includes another plugin's files (a relative path out of its folder, or a header
     that only another plugin's folder has);
   - every folder under core/reconplan/ has a row (a new module must be placed in the order), the
@@ -45,6 +46,7 @@ BACKTICKED = re.compile(r"`([^`]+)`")
 PLUGINS_ROW = "plugins/<kind>/<name>"
 PLUGIN_TESTS_ROW = "plugins/<kind>/<name> tests"
 BENCH_ROW = "bench"
+TESTS_ROW = "tests"
 
 
 class Violation(Exception):
@@ -168,6 +170,8 @@ def unit_of(path, plugins):
         return parts[2], None
     if parts[0] == "bench":
         return BENCH_ROW, None
+    if parts[0] == "tests":
+        return TESTS_ROW, None
     return None, None
 
 
@@ -198,7 +202,7 @@ def check_module_rows(root, rules, problems):
                 f"{DOC}: the table says `{folder}` is in `{rules.library[folder]}`, core/CMakeLists.txt builds "
                 f"it into `{expected}`")
     for name in rules.order:
-        if " " not in name and "/" not in name and name != BENCH_ROW and name not in os.listdir(modules_dir):
+        if " " not in name and "/" not in name and name not in (BENCH_ROW, TESTS_ROW) and name not in os.listdir(modules_dir):
             problems.append(f"{DOC}: the table has a row `{name}`, but there is no folder core/reconplan/{name}")
     check_module_links(root, rules, problems)
 
@@ -263,9 +267,22 @@ def check_plugin_include(root, plugins, path, plugin, header, problems, where, r
                         "and core headers (share code through core/reconplan)")
 
 
+def check_suite_include(root, plugins, path, header, problems, where, rules):
+    """The suite under tests/ reaches plugins through the registry: no plugin file, by a relative path
+    or through a plugin's include directory (a plugin's own tests live beside it)."""
+    resolved = os.path.normpath(os.path.join(os.path.dirname(path), header))
+    if os.path.isfile(os.path.join(root, resolved)):
+        owner = next((folder for folder in plugins if resolved.startswith(folder + "/")), None)
+    else:
+        owner = other_plugin_header(root, plugins, None, header)
+    if owner and not rules.excuses(path, header):
+        problems.append(f"{where}: the test suite includes `{header}` of the plugin {owner}: tests under tests/ use "
+                        "plugins through the registry (put a test of the plugin's internals beside the plugin)")
+
+
 def check_includes(root, rules, problems):
     plugins = plugin_folders(root)
-    scanned = ["core", "plugins", "bench"] + [folder for folder in plugins if not folder.startswith("plugins/")]
+    scanned = ["core", "plugins", "bench", "tests"]
     for top in scanned:
         if not os.path.isdir(os.path.join(root, top)):
             continue
@@ -289,6 +306,8 @@ def check_includes(root, rules, problems):
                             f"the rule and the order are in {DOC}, '{MODULES_HEADING}')")
                 elif plugin:
                     check_plugin_include(root, plugins, path, plugin, header, problems, where, rules)
+                elif unit == TESTS_ROW:
+                    check_suite_include(root, plugins, path, header, problems, where, rules)
 
 
 def cited_paths(lines):

@@ -97,6 +97,17 @@ class CheckDependencies(unittest.TestCase):
         self.assert_planted_include_fails("plugins/tour/two_opt/two_opt_tour.cpp", "observation_store.h",
                                           r"includes `observation_store\.h` of the plugin plugins/backends/cpu")
 
+    def test_the_suite_including_a_plugins_file_fails(self):
+        self.assert_planted_include_fails("tests/backends/backend_contract_test.cpp",
+                                          "../../plugins/backends/cpu/embree_scene.h",
+                                          r"the test suite includes `\.\./\.\./plugins/backends/cpu/embree_scene\.h` "
+                                          r"of the plugin plugins/backends/cpu")
+
+    def test_the_suite_including_a_header_only_a_plugin_has_fails(self):
+        self.assert_planted_include_fails("tests/tour/two_opt_test.cpp", "observation_store.h",
+                                          r"the test suite includes `observation_store\.h` of the plugin "
+                                          r"plugins/backends/cpu")
+
     def test_a_bench_program_including_the_cli_fails(self):
         self.write("bench/planted/planted_bench.cpp",
                    '#include "reconplan/pipeline/plan_engine.h"\n#include "reconplan/cli/commands.h"\n')
