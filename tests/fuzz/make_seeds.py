@@ -97,3 +97,18 @@ put("fuzz_config", "anchors.yaml", "a: &a {x: 1, y: [1, 2]}\nb: *a\nc: 'quoted '
 for path in sorted(glob.glob(os.path.join(repo, "tests", "data", "cityjson", "*.json"))):
     os.makedirs(os.path.join(out, "fuzz_cityjson"), exist_ok=True)
     shutil.copy(path, os.path.join(out, "fuzz_cityjson"))
+
+# A building and two trees placed from one geometry template (GeometryInstance), with a transform.
+instance = ('{"type": "GeometryInstance", "template": 0, "boundaries": [%d], '
+            '"transformationMatrix": [0, -2, 0, 0, 2, 0, 0, 0, 0, 0, 3, 0.5, 0, 0, 0, 1]}')
+faces = "[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]"
+put("fuzz_cityjson", "templates.city.json",
+    '{"type": "CityJSON", "version": "2.0", "transform": {"scale": [0.01, 0.01, 0.01], "translate": [85000, 446000, 0]},'
+    ' "metadata": {"referenceSystem": "https://www.opengis.net/def/crs/EPSG/0/7415"},'
+    ' "geometry-templates": {"templates": [{"type": "MultiSurface", "lod": "2", "boundaries": ' + faces + '}],'
+    ' "vertices-templates": ' + str([list(v) for v in CUBE_V]) + '},'
+    ' "CityObjects": {"b": {"type": "Building", "geometry": [{"type": "MultiSurface", "lod": "1", "boundaries": ' +
+    faces + '}]}, "t1": {"type": "SolitaryVegetationObject", "geometry": [' + instance % 8 + ']},'
+    ' "t2": {"type": "CityFurniture", "geometry": [' + instance % 9 + ']}},'
+    ' "vertices": [[0,0,0],[1000,0,0],[1000,1000,0],[0,1000,0],[0,0,600],[1000,0,600],[1000,1000,600],[0,1000,600],'
+    '[3000,4000,0],[5000,0,0]]}\n')

@@ -1,5 +1,8 @@
 // CityJSON: with and without `transform`, LoD selection, holes, reference systems, the two real
 // samples in tests/data/cityjson, and models without buildings.
+#include <iomanip>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "reconplan/proxy/cityjson_reader.h"
@@ -19,15 +22,15 @@ std::string box_boundaries(int base) {
 }
 
 std::string box_vertices(double x, double y, double h, double scale = 1.0) {
-  std::string s;
+  // A stream, not chained std::string operator+ (GCC 12 warns falsely on those, -Wrestrict).
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(6);
   const double xs[4] = {x, x + 10, x + 10, x}, ys[4] = {y, y, y + 10, y + 10};
   for (int level = 0; level < 2; ++level)
-    for (int k = 0; k < 4; ++k) {
-      if (!s.empty()) s += ",";
-      s += "[" + std::to_string(xs[k] / scale) + "," + std::to_string(ys[k] / scale) + "," +
-           std::to_string((level ? h : 0.0) / scale) + "]";
-    }
-  return s;
+    for (int k = 0; k < 4; ++k)
+      s << (level || k ? "," : "") << "[" << xs[k] / scale << "," << ys[k] / scale << "," << (level ? h : 0.0) / scale
+        << "]";
+  return s.str();
 }
 
 std::string box_model(bool with_transform) {
@@ -167,6 +170,125 @@ TEST(CityJson, NonIntegerVertexIndicesAreRejected) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("index.json"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("vertex index"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A unit cube [0, 1]^3 as a MultiSurface template with LoD `lod` (template vertices 0-7).
+std::string cube_templates(const std::string& lod) {
+  return R"("geometry-templates": {"templates": [{"type": "MultiSurface", "lod": ")" + lod + R"(", "boundaries":
+      [[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]}],
+    "vertices-templates": [[0,0,0],[1,0,0],[1,1,0],[0,1,0],[0,0,1],[1,0,1],[1,1,1],[0,1,1]]},)";
+}
+
+std::string tree(int reference_vertex, const std::string& matrix) {
+  return R"({"type": "SolitaryVegetationObject", "geometry": [{"type": "GeometryInstance", "template": 0,
+      "boundaries": [)" + std::to_string(reference_vertex) + R"(], "transformationMatrix": [)" + matrix + "]}]}";
+}
+
+// Trees and street furniture in real CityJSON are often templates placed by GeometryInstance; they
+// are obstacles like any other object (they were skipped, so a plan could fly through them).
+TEST(CityJson, PlacesGeometryInstancesAtTheirReferencePointByTheirMatrix) {
+  testing::ScratchDir dir;
+  // Rotation by 90° about z, scale 2 horizontally and 3 vertically, lifted 0.5 m: template (x, y, z)
+  // → (−2y, 2x, 3z + 0.5) + reference. Reference points: vertices 8 (30, 40, 1) and 9 (50, 0, 0).
+  const std::string matrix = "0,-2,0,0, 2,0,0,0, 0,0,3,0.5, 0,0,0,1";
+  const std::string model = R"({"type": "CityJSON", "version": "2.0", )" + cube_templates("2") + R"(
+      "CityObjects": {"b1": {"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" +
+                            box_boundaries(0) + R"(}]}, "t1": )" + tree(8, matrix) + R"(, "t2": )" + tree(9, matrix) + R"(},
+      "vertices": [)" + box_vertices(0, 0, 6) + R"(, [30, 40, 1], [50, 0, 0]]})";
+  CityJsonOptions no_plane;
+  no_plane.ground_plane = false;
+  const CityModel m = read_cityjson(dir.write("trees.json", model), no_plane);
+  EXPECT_EQ(m.objects_by_type.at("SolitaryVegetationObject"), 2u);
+  EXPECT_EQ(m.triangles_by_type.at("SolitaryVegetationObject"), 24u);
+  EXPECT_EQ(m.skipped_geometries, 0u);
+  ASSERT_EQ(m.mesh.num_triangles(), 36u);
+  EXPECT_EQ(std::count(m.target_triangles.begin(), m.target_triangles.end(), 1), 12);  // trees are obstacles only
+  // Each tree's corners, in CRS coordinates: x in [ref − 2, ref], y in [ref, ref + 2], z in [ref + 0.5, ref + 3.5].
+  for (const auto& [reference, name] : {std::pair{Vec3d(30, 40, 1), "t1"}, std::pair{Vec3d(50, 0, 0), "t2"}}) {
+    Eigen::AlignedBox3d placed;
+    for (const Vec3f& v : m.mesh.vertices) {
+      const Vec3d p = v.cast<double>() + m.georeference.origin;
+      if ((p.head<2>() - reference.head<2>()).norm() < 5) placed.extend(p);
+    }
+    EXPECT_NEAR((placed.min() - (reference + Vec3d(-2, 0, 0.5))).norm(), 0.0, 1e-4) << name;
+    EXPECT_NEAR((placed.max() - (reference + Vec3d(0, 2, 3.5))).norm(), 0.0, 1e-4) << name;
+  }
+}
+
+TEST(CityJson, AnInstancedTreeIsInTheProxysHeightMap) {
+  testing::ScratchDir dir;
+  // A 6-m building and, 30 m away, a tree: the unit cube scaled to 4 × 4 × 12 m at CRS (155030, 463040, 0).
+  const std::string model = R"({"type": "CityJSON", "version": "2.0", )" + cube_templates("1") + R"(
+      "CityObjects": {"b1": {"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" +
+                            box_boundaries(0) + R"(}]}, "t1": )" + tree(8, "4,0,0,0, 0,4,0,0, 0,0,12,0, 0,0,0,1") + R"(},
+      "vertices": [)" + box_vertices(155000, 463000, 6) + R"(, [155030, 463040, 0]]})";
+  ProxyOptions o;
+  o.source = ProxySource::CityJson;
+  o.path = dir.write("tree.json", model);
+  o.cell_size_m = 0.5;
+  const Proxy p = build_proxy(o);
+  const HeightMap& hm = p.height_map;
+  auto height_at = [&](double crs_x, double crs_y) {
+    return hm.at(hm.column_of(crs_x - p.georeference.origin.x()), hm.row_of(crs_y - p.georeference.origin.y()));
+  };
+  EXPECT_NEAR(height_at(155032, 463042) + p.georeference.origin.z(), 12.0, 0.05);  // the tree's crown
+  EXPECT_NEAR(height_at(155005, 463005) + p.georeference.origin.z(), 6.0, 0.05);   // the building's roof
+  EXPECT_NEAR(hm.height_range().second + p.georeference.origin.z(), 12.0, 0.05);
+  EXPECT_EQ(p.statistics["cityjson"]["objects_by_type"]["SolitaryVegetationObject"], 1);
+  EXPECT_EQ(p.statistics["cityjson"]["skipped_geometries"], 0);
+}
+
+TEST(CityJson, AnInstancesLodIsItsTemplates) {
+  testing::ScratchDir dir;
+  // A building given as an instance of an LoD 2 template, asked for at LoD 2.
+  const std::string model = R"({"type": "CityJSON", "version": "2.0", )" + cube_templates("2") + R"(
+      "CityObjects": {"b": {"type": "Building", "geometry": [{"type": "GeometryInstance", "template": 0,
+        "boundaries": [0], "transformationMatrix": [10,0,0,0, 0,10,0,0, 0,0,10,0, 0,0,0,1]}]}},
+      "vertices": [[0, 0, 0]]})";
+  CityJsonOptions lod2;
+  lod2.lod = "2";
+  const CityModel m = read_cityjson(dir.write("instance.json", model), lod2);
+  EXPECT_EQ(m.buildings, 1u);
+  EXPECT_EQ(m.lods_available, (std::vector<std::string>{"2"}));
+  EXPECT_EQ(m.triangles_by_type.at("Building"), 12u);
+}
+
+TEST(CityJson, MalformedGeometryInstancesAreRejected) {
+  testing::ScratchDir dir;
+  const std::string identity = "1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1";
+  auto model = [&](const std::string& templates, const std::string& instance) {
+    return R"({"type": "CityJSON", "version": "2.0", )" + templates + R"( "CityObjects": {"b1": {"type": "Building",
+        "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" + box_boundaries(0) + R"(}]}, "t": )" + instance +
+           R"(}, "vertices": [)" + box_vertices(0, 0, 6) + "]}";
+  };
+  const std::string cube = cube_templates("2");
+  const std::string no_instance_vertex = R"({"type": "SolitaryVegetationObject", "geometry": [{"type":
+      "GeometryInstance", "template": 0, "boundaries": [], "transformationMatrix": [)" + identity + "]}]}";
+  const std::string wrong_template = R"({"type": "SolitaryVegetationObject", "geometry": [{"type":
+      "GeometryInstance", "template": 1, "boundaries": [0], "transformationMatrix": [)" + identity + "]}]}";
+  const std::string bad_template_index = R"("geometry-templates": {"templates": [{"type": "MultiSurface",
+      "boundaries": [[[0, 1, 9]]]}], "vertices-templates": [[0,0,0],[1,0,0],[0,1,0]]},)";
+  const std::pair<std::string, std::string> cases[] = {
+      {model(cube, tree(8, identity)), "reference point"},               // vertex 8 does not exist
+      {model(cube, no_instance_vertex), "reference point"},
+      {model(cube, wrong_template), "needs 'template'"},                  // one template only
+      {model("", tree(0, identity)), "needs 'template'"},                 // no templates at all
+      {model(cube, tree(0, "1,0,0,0, 0,1,0,0, 0,0,1,0")), "16 numbers"},
+      {model(cube, tree(0, "1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1")), "affine"},
+      {model(bad_template_index, tree(0, identity)), "template vertex index 9 out of range"},
+      {model(R"("geometry-templates": {"templates": []},)", tree(0, identity)), "'vertices-templates'"},
+      {model(R"("geometry-templates": {"templates": [], "vertices-templates": [[0, 0]]},)", tree(0, identity)),
+       "template vertex 0"},
+  };
+  for (const auto& [text, expected] : cases) {
+    try {
+      read_cityjson(dir.write("instance.json", text));
+      ADD_FAILURE() << "must be rejected (" << expected << "): " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("instance.json"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
   }
 }

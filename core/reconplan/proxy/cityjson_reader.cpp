@@ -4,8 +4,10 @@
 #include <limits>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -63,6 +65,7 @@ class Reader {
       fail("unsupported CityJSON version '" + model_.version + "' (1.0, 1.1 and 2.0 are supported)");
     read_reference_system(doc);
     read_vertices(doc);
+    read_templates(doc);
     const auto objects = doc.find("CityObjects");
     if (objects == doc.end() || !objects->is_object()) fail("no 'CityObjects'");
     select_geometries(*objects);
@@ -75,6 +78,10 @@ class Reader {
     if (triangles_.empty()) fail("the buildings have no usable surfaces (all polygons degenerate)");
     if (model_.skipped_surfaces)
       spdlog::warn("{}: skipped {} degenerate or untriangulable polygons", path_.string(), model_.skipped_surfaces);
+    if (model_.skipped_geometries)
+      spdlog::warn("{}: skipped {} geometries without surfaces (MultiPoint, MultiLineString, unknown types); the "
+                   "objects they describe are not obstacles of the plan",
+                   path_.string(), model_.skipped_geometries);
     build_mesh();
     if (std::find(model_.target_triangles.begin(), model_.target_triangles.end(), 1) == model_.target_triangles.end())
       fail("the objects of the target types (proxy.targets = " + join(options_.targets) +
@@ -137,6 +144,48 @@ class Reader {
       if (!p.allFinite()) fail("vertex " + std::to_string(k) + " is not finite");
       vertices_.push_back(p);
     }
+    file_vertices_ = vertices_.size();
+  }
+
+  /// `geometry-templates` (trees, street furniture, ... placed by GeometryInstance): the template
+  /// geometries and their vertices, which are real coordinates relative to the template's origin
+  /// (the file's `transform` does not apply to them).
+  void read_templates(const json& doc) {
+    const auto section = doc.find("geometry-templates");
+    if (section == doc.end()) return;
+    const auto templates = section->is_object() ? section->find("templates") : section->end();
+    const auto vertices = section->is_object() ? section->find("vertices-templates") : section->end();
+    if (!section->is_object() || templates == section->end() || !templates->is_array() ||
+        vertices == section->end() || !vertices->is_array())
+      fail("'geometry-templates' needs a 'templates' array and a 'vertices-templates' array");
+    templates_ = &*templates;
+    template_vertices_.reserve(vertices->size());
+    for (std::size_t k = 0; k < vertices->size(); ++k) {
+      const json& v = (*vertices)[k];
+      if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+        fail("template vertex " + std::to_string(k) + " is not an array of three numbers");
+      const Vec3d p(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+      if (!p.allFinite()) fail("template vertex " + std::to_string(k) + " is not finite");
+      template_vertices_.push_back(p);
+    }
+  }
+
+  /// The template a GeometryInstance names, or nullptr where the index is not a valid one.
+  const json* instance_template(const json& instance) const {
+    const auto index = instance.find("template");
+    if (!templates_ || index == instance.end() || !index->is_number_unsigned() ||
+        index->get<std::uint64_t>() >= templates_->size())
+      return nullptr;
+    return &(*templates_)[static_cast<std::size_t>(index->get<std::uint64_t>())];
+  }
+
+  /// The LoD of a geometry; an instance has its template's.
+  std::string geometry_lod(const json& geometry) const {
+    if (string_member(geometry, "type") == "GeometryInstance") {
+      const json* t = instance_template(geometry);
+      return t && t->is_object() ? lod_text(*t) : "";
+    }
+    return lod_text(geometry);
   }
 
   bool is_target(std::size_t type) const { return is_target_type(type_names_[type], options_.targets); }
@@ -162,11 +211,11 @@ class Reader {
       if (geometries == object.end() || !geometries->is_array()) continue;
       const json* chosen = nullptr;
       for (const json& g : *geometries) {
-        const std::string lod = lod_text(g);
+        const std::string lod = geometry_lod(g);
         if (!lod.empty() && target) lods.insert(lod);
         if (!options_.lod.empty() && target) {
           if (lod == options_.lod && !chosen) chosen = &g;
-        } else if (!chosen || lod_value(lod) > lod_value(lod_text(*chosen))) {
+        } else if (!chosen || lod_value(lod) > lod_value(geometry_lod(*chosen))) {
           // Obstacles that are not targets take their highest LoD whatever proxy.lod asks.
           chosen = &g;
         }
@@ -223,25 +272,47 @@ class Reader {
                    is_target_type(type, options_.targets) ? " (sampled)" : " (obstacle only)");
   }
 
+  /// Where an instance puts its template: each template vertex v at reference + (M · [v, 1]).xyz,
+  /// appended to vertices_ the first time a surface uses it.
+  struct Placement {
+    Eigen::Matrix4d matrix;
+    Vec3d reference;
+    std::unordered_map<std::size_t, int> placed;  ///< template vertex → index into vertices_
+  };
+
+  /// A non-negative JSON integer below `count` (nlohmann parses those as unsigned; negative ones
+  /// and floats are not): converting a float such as 2e67 would be undefined behaviour.
+  static bool index_below(const json& index, std::size_t count) {
+    return index.is_number_unsigned() && index.get<std::uint64_t>() < count;
+  }
+
   void triangulate_geometry(const json& geometry, const std::string& id) {
-    const std::string type = string_member(geometry, "type");
-    const auto boundaries = geometry.find("boundaries");
-    if (boundaries == geometry.end()) {
+    std::string type = string_member(geometry, "type");
+    const json* shape = &geometry;
+    std::optional<Placement> placement;
+    if (type == "GeometryInstance") {
+      placement = instance_placement(geometry, id);
+      shape = instance_template(geometry);
+      type = string_member(*shape, "type");
+    }
+    const auto boundaries = shape->find("boundaries");
+    if (boundaries == shape->end()) {
       ++model_.skipped_geometries;
       return;
     }
+    Placement* place = placement ? &*placement : nullptr;
     try {
       if (type == "MultiSurface" || type == "CompositeSurface") {
-        for (const json& surface : *boundaries) triangulate_surface(surface, id);
+        for (const json& surface : *boundaries) triangulate_surface(surface, id, place);
       } else if (type == "Solid") {
         for (const json& shell : *boundaries)
-          for (const json& surface : shell) triangulate_surface(surface, id);
+          for (const json& surface : shell) triangulate_surface(surface, id, place);
       } else if (type == "MultiSolid" || type == "CompositeSolid") {
         for (const json& solid : *boundaries)
           for (const json& shell : solid)
-            for (const json& surface : shell) triangulate_surface(surface, id);
+            for (const json& surface : shell) triangulate_surface(surface, id, place);
       } else {
-        ++model_.skipped_geometries;  // GeometryInstance, MultiPoint, MultiLineString
+        ++model_.skipped_geometries;  // MultiPoint, MultiLineString, unknown types
         spdlog::debug("{}: object {}: geometry type '{}' skipped", path_.string(), id, type);
       }
     } catch (const json::exception& e) {
@@ -249,20 +320,58 @@ class Reader {
     }
   }
 
+  /// The placement of a GeometryInstance: its template index, its one reference point (a vertex of
+  /// the file) and its 4 × 4 row-major affine transformation matrix, each checked.
+  Placement instance_placement(const json& instance, const std::string& id) const {
+    const std::string where = "object " + id + ": GeometryInstance ";
+    if (!instance_template(instance))
+      fail(where + "needs 'template', the index of one of the " +
+           std::to_string(templates_ ? templates_->size() : 0) + " geometries in 'geometry-templates'");
+    const auto reference = instance.find("boundaries");
+    if (reference == instance.end() || !reference->is_array() || reference->size() != 1 ||
+        !index_below((*reference)[0], file_vertices_))
+      fail(where + "needs 'boundaries' holding one vertex index (its reference point) below " +
+           std::to_string(file_vertices_));
+    const auto m = instance.find("transformationMatrix");
+    if (m == instance.end() || !m->is_array() || m->size() != 16 ||
+        !std::all_of(m->begin(), m->end(), [](const json& x) { return x.is_number(); }))
+      fail(where + "needs 'transformationMatrix', an array of 16 numbers (a 4 x 4 matrix, row by row)");
+    Placement p;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) p.matrix(r, c) = (*m)[static_cast<std::size_t>(4 * r + c)].get<double>();
+    if (!p.matrix.allFinite() || p.matrix.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+      fail(where + "'transformationMatrix' is not an affine transformation (its last row must be 0 0 0 1)");
+    p.reference = vertices_[static_cast<std::size_t>((*reference)[0].get<std::uint64_t>())];
+    return p;
+  }
+
+  /// The index into vertices_ of one boundary index: a vertex of the file, or a template vertex
+  /// placed by `place`.
+  int vertex_of(const json& index, const std::string& id, Placement* place) {
+    const std::size_t count = place ? template_vertices_.size() : file_vertices_;
+    if (!index_below(index, count))
+      fail("object " + id + ": " + (place ? "template " : "") + "vertex index " + index.dump() + " out of range (" +
+           std::to_string(count) + (place ? " template" : "") +
+           " vertices; CityJSON boundaries hold integer indices)");
+    const auto k = static_cast<std::size_t>(index.get<std::uint64_t>());
+    if (!place) return static_cast<int>(k);
+    const auto [it, inserted] = place->placed.try_emplace(k, static_cast<int>(vertices_.size()));
+    if (inserted) {
+      const Vec3d p = place->reference + (place->matrix * template_vertices_[k].homogeneous()).head<3>();
+      if (!p.allFinite()) fail("object " + id + ": a placed template vertex is not finite");
+      vertices_.push_back(p);
+    }
+    return it->second;
+  }
+
   /// One polygon: rings of vertex indices, the first the outer one.
-  void triangulate_surface(const json& surface, const std::string& id) {
+  void triangulate_surface(const json& surface, const std::string& id, Placement* place) {
     std::vector<std::vector<int>> rings;
     for (const json& ring : surface) {
       std::vector<int> r;
       for (const json& index : ring) {
-        // A non-negative JSON integer in range (nlohmann parses those as unsigned; negative ones
-        // and floats are not): converting a float such as 2e67 would be undefined behaviour.
-        const bool in_range = index.is_number_unsigned() && index.get<std::uint64_t>() < vertices_.size();
-        if (!in_range)
-          fail("object " + id + ": vertex index " + index.dump() + " out of range (" +
-               std::to_string(vertices_.size()) + " vertices; CityJSON boundaries hold integer indices)");
-        const auto k = static_cast<std::size_t>(index.get<std::uint64_t>());
-        if (r.empty() || vertices_[r.back()] != vertices_[k]) r.push_back(static_cast<int>(k));
+        const int k = vertex_of(index, id, place);
+        if (r.empty() || vertices_[r.back()] != vertices_[k]) r.push_back(k);
       }
       while (r.size() > 1 && vertices_[r.front()] == vertices_[r.back()]) r.pop_back();
       rings.push_back(std::move(r));
@@ -362,7 +471,10 @@ class Reader {
   std::filesystem::path path_;
   CityJsonOptions options_;
   CityModel model_;
-  std::vector<Vec3d> vertices_;
+  std::vector<Vec3d> vertices_;  ///< the file's vertices (CRS), then the template vertices instances placed
+  std::size_t file_vertices_ = 0;
+  const json* templates_ = nullptr;    ///< geometry-templates.templates, if the file has them
+  std::vector<Vec3d> template_vertices_;  ///< geometry-templates.vertices-templates
   struct Selected {
     const json* geometry;
     const std::string* id;

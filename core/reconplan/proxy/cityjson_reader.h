@@ -3,8 +3,10 @@
 // Vertices are decoded with the file's `transform` (integer vertices × scale + translate) where it
 // has one; `metadata.referenceSystem` is kept. Of each city object the geometry of the selected
 // LoD is used (by default its highest); Solid, MultiSolid, CompositeSolid, MultiSurface and
-// CompositeSurface geometries are read, polygons with holes are triangulated by ear clipping with
-// hole bridges. Every city object with geometry enters the mesh (vegetation, furniture, generic
+// CompositeSurface geometries are read, and GeometryInstance ones (trees, street furniture, ... as
+// `geometry-templates`) are placed at their reference point by their transformation matrix;
+// polygons with holes are triangulated by ear clipping with hole bridges. Geometries without
+// surfaces (MultiPoint, MultiLineString) are skipped with a warning. Every city object with geometry enters the mesh (vegetation, furniture, generic
 // objects, terrain, ...: all must be avoided and all occlude); the `targets` types are the ones
 // planning samples, marked per triangle. The synthetic ground plane (type "ground") lies at the
 // lowest vertex of the model. Object and triangle counts per type are logged.
@@ -55,7 +57,7 @@ struct CityModel {
   std::size_t buildings = 0;       ///< target objects that contributed geometry
   std::size_t surfaces = 0;        ///< polygons triangulated
   std::size_t skipped_surfaces = 0;   ///< degenerate or untriangulable polygons (logged)
-  std::size_t skipped_geometries = 0; ///< geometry instances (templates), unknown types
+  std::size_t skipped_geometries = 0; ///< geometries without surfaces: MultiPoint, MultiLineString, unknown
   double ground_z = 0;             ///< height of the ground plane (lowest building vertex), CRS
 };
 

@@ -490,6 +490,7 @@ Proxy build_proxy(const ProxyOptions& options, const TriangleMesh* scene) {
       proxy.georeference = model.georeference;
       proxy.statistics["cityjson"] = {{"version", model.version},     {"buildings", model.buildings},
                                       {"surfaces", model.surfaces},   {"skipped_surfaces", model.skipped_surfaces},
+                                      {"skipped_geometries", model.skipped_geometries},
                                       {"lods", model.lods_available}, {"lod", options.lod.empty() ? "highest" : options.lod},
                                       {"objects_by_type", model.objects_by_type},
                                       {"triangles_by_type", model.triangles_by_type},
