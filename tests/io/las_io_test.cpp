@@ -69,6 +69,21 @@ TEST(LasIo, ReadsLas14ColoursClassesAndTheWktCrs) {
   EXPECT_EQ(cloud.crs, spec.wkt);
 }
 
+TEST(LasIo, WithheldPointsAreCountedNotRead) {
+  const test::TempDir dir;
+  for (const int format : {1, 7}) {
+    LasSpec spec;
+    spec.minor = format == 7 ? 4 : 2;
+    spec.format = format;
+    std::vector<LasPoint> points = kUtmPoints;
+    points[1].withheld = true;
+    const PointCloud cloud = read_las(dir.write("w.las", make_las(spec, points)));
+    EXPECT_EQ(cloud.withheld, 1u) << format;
+    expect_exact(cloud, {kUtmPoints[0], kUtmPoints[2]});
+    EXPECT_EQ(cloud.classes, (std::vector<std::uint8_t>{2, 2})) << format;  // the flag is not part of the class
+  }
+}
+
 TEST(LasIo, NamesTheCompoundCrsOfGeoTiffKeys) {
   const test::TempDir dir;
   LasSpec spec;

@@ -29,6 +29,7 @@ struct LasPoint {
   double x, y, z;
   int classification;
   std::uint16_t r = 0, g = 0, b = 0;
+  bool withheld = false;  // the flag that marks a point deleted
 };
 
 struct LasSpec {
@@ -85,9 +86,10 @@ inline std::string make_las(const LasSpec& spec, const std::vector<LasPoint>& po
     r.put<std::int32_t>(0, static_cast<std::int32_t>(std::llround((p.x - spec.offset_x) / spec.scale)));
     r.put<std::int32_t>(4, static_cast<std::int32_t>(std::llround((p.y - spec.offset_y) / spec.scale)));
     r.put<std::int32_t>(8, static_cast<std::int32_t>(std::llround((p.z - spec.offset_z) / spec.scale)));
-    if (spec.format <= 5) {
-      r.put<std::uint8_t>(15, static_cast<std::uint8_t>(p.classification));  // 5 bits + flags 0
-    } else {
+    if (spec.format <= 5) {  // 5 bits of class, then the synthetic, key-point and withheld bits
+      r.put<std::uint8_t>(15, static_cast<std::uint8_t>(p.classification | (p.withheld ? 0x80 : 0)));
+    } else {  // a class byte of its own; flags: synthetic, key-point, withheld, overlap
+      r.put<std::uint8_t>(15, static_cast<std::uint8_t>(p.withheld ? 0x04 : 0));
       r.put<std::uint8_t>(16, static_cast<std::uint8_t>(p.classification));
     }
     const std::size_t rgb = spec.format == 2 ? 20 : spec.format == 7 ? 30 : 0;

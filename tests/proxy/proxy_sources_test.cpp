@@ -6,6 +6,7 @@
 #include <ogr_spatialref.h>
 #include <gtest/gtest.h>
 
+#include "../io/las_writer.h"
 #include "reconplan/config/config_node.h"
 #include "reconplan/io/mesh_io.h"
 #include "reconplan/proxy/dsm_io.h"
@@ -152,6 +153,46 @@ TEST(PointCloudProxy, BadCloudsGiveClearErrors) {
   huge.cell_size_m = 0.001;
   huge.max_cells = 1'000'000;
   expect_input_error([&] { build_proxy(huge); }, "max_cells");
+}
+
+// Real ALS clouds carry noise returns (class 7 below the ground, class 18 in the sky: birds,
+// clouds) and may flag points withheld (deleted): neither is a surface of the height map.
+TEST(PointCloudProxy, NoiseClassesAndWithheldPointsAreLeftOut) {
+  testing::ScratchDir dir;
+  constexpr double x0 = 431000.0, y0 = 5123000.0;  // UTM: northings of 5e6 m
+  std::vector<test::LasPoint> points;
+  for (double y = 0; y <= 40; y += 0.5)
+    for (double x = 0; x <= 40; x += 0.5) {
+      const bool roof = x >= 10 && x < 30 && y >= 10 && y < 30;
+      points.push_back({x0 + x, y0 + y, roof ? 12.0 : 0.0, roof ? 6 : 2});
+    }
+  points.push_back({x0 + 5, y0 + 5, 350.0, 18});   // high noise
+  points.push_back({x0 + 6, y0 + 6, -40.0, 7});    // low noise
+  test::LasPoint deleted{x0 + 35, y0 + 35, 200.0, 1};
+  deleted.withheld = true;
+  points.push_back(deleted);
+  for (const int format : {1, 6}) {  // the flag sits in different bytes before and after LAS 1.4
+    test::LasSpec spec;
+    spec.minor = format == 6 ? 4 : 2;
+    spec.format = format;
+    spec.offset_x = x0;
+    spec.offset_y = y0;
+    ProxyOptions o;
+    o.source = ProxySource::PointCloud;
+    o.path = dir.write("noisy.las", test::make_las(spec, points));
+    o.cell_size_m = 1.0;
+    o.median_filter = false;  // so that a kept noise point would show in the heights
+    const Proxy clean = build_proxy(o);
+    EXPECT_NEAR(clean.height_map.height_range().second + clean.georeference.origin.z(), 12.0, 1e-3) << format;
+    EXPECT_NEAR(clean.height_map.height_range().first + clean.georeference.origin.z(), 0.0, 1e-3) << format;
+    EXPECT_EQ(clean.statistics["points_dropped_noise"], 2) << format;
+    EXPECT_EQ(clean.statistics["points_withheld"], 1) << format;
+    EXPECT_EQ(clean.statistics["points"], points.size() - 3) << format;
+    o.drop_noise = false;  // kept on request: the sky point is then a column of the height map
+    const Proxy noisy = build_proxy(o);
+    EXPECT_NEAR(noisy.height_map.height_range().second + noisy.georeference.origin.z(), 350.0, 1e-3) << format;
+    EXPECT_EQ(noisy.statistics["points_withheld"], 1) << format;  // deleted whatever drop_noise says
+  }
 }
 
 TEST(NadirCapture, HidesOverhangsAndIsWatertight) {

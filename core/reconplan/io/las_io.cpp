@@ -194,6 +194,12 @@ PointCloud read_las(const std::filesystem::path& path) {
     const std::string block = file.read(points_offset + first * record_length, n * record_length, "point records");
     for (std::uint64_t i = 0; i < n; ++i) {
       const char* r = block.data() + i * record_length;
+      // The withheld flag marks a point as deleted (LAS 1.4 R15, tables 7 and 15): bit 7 of the
+      // classification byte in formats 0-5, bit 2 of the classification flags in formats 6-10.
+      if (r[15] & (format <= 5 ? 0x80 : 0x04)) {
+        ++cloud.withheld;
+        continue;
+      }
       raw.push_back({get<std::int32_t>(r), get<std::int32_t>(r + 4), get<std::int32_t>(r + 8)});
       cloud.classes.push_back(format <= 5 ? static_cast<std::uint8_t>(r[15] & 0x1F) : static_cast<std::uint8_t>(r[16]));
       if (rgb_at) rgb.push_back({get<std::uint16_t>(r + rgb_at), get<std::uint16_t>(r + rgb_at + 2), get<std::uint16_t>(r + rgb_at + 4)});

@@ -3,7 +3,8 @@
 // Debian packages no LAS library, so the format is read here from its specification: the public
 // header block (scale, offset, counts, bounds), the variable-length records that name the CRS
 // (OGC WKT, record 2112, or GeoTIFF keys, record 34735, also as 1.4 extended records), and the
-// point records (X, Y, Z as scaled int32, classification, RGB where the format has it).
+// point records (X, Y, Z as scaled int32, classification, RGB where the format has it). Points
+// flagged withheld are deleted by the specification: they are counted, not read.
 //
 // Coordinates are exact: X·scale + offset is computed in double and shifted to the local origin
 // (local_frame.h) before the one rounding to float. LAZ (compressed LAS) is refused with the

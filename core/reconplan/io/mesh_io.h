@@ -35,6 +35,7 @@ struct PointCloud {
   std::vector<float> values;                                   ///< empty or one per point
   std::string value_name = "value";                            ///< PLY property name of values
   std::vector<std::uint8_t> classes;  ///< empty or one ASPRS class per point (LAS: 2 = ground)
+  std::size_t withheld = 0;  ///< LAS: points flagged withheld (deleted by the specification), not read
   std::string crs;  ///< the CRS the file names (LAS: WKT, or "EPSG:n[+m]" from GeoTIFF keys); else empty
 };
 PointCloud read_point_cloud_ply(const std::filesystem::path& path);

@@ -229,22 +229,43 @@ GroundGrid ground_from_ground_class(const PointCloud& cloud, const Vec3d& lo, co
 void point_cloud_proxy(const ProxyOptions& options, Proxy& proxy) {
   const std::string what = options.path.string();
   PointCloud cloud = read_point_cloud(options.path);  // PLY or LAS, shifted in double (local_frame.h)
-  if (cloud.positions.empty()) throw InputError(what + ": the point cloud has no points");
+  if (cloud.positions.empty())
+    throw InputError(what + ": the point cloud has no points" +
+                     (cloud.withheld ? " (all " + std::to_string(cloud.withheld) + " are flagged withheld, i.e. deleted)"
+                                     : std::string()));
+  // Noise returns (a bird, a cloud, multipath below the ground) are not surfaces: kept, a single
+  // high-noise point would stand as a column in the height map.
+  constexpr std::uint8_t kAsprsLowNoise = 7, kAsprsHighNoise = 18;
+  const bool classified = cloud.classes.size() == cloud.positions.size();
   std::vector<Vec3f> points;
   points.reserve(cloud.positions.size());
+  std::size_t noise = 0, nonfinite = 0;
   Vec3d lo = Vec3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec3f& p : cloud.positions)
-    if (p.allFinite()) {
+  for (std::size_t k = 0; k < cloud.positions.size(); ++k) {
+    const Vec3f& p = cloud.positions[k];
+    if (!p.allFinite()) {
+      ++nonfinite;
+    } else if (options.drop_noise && classified &&
+               (cloud.classes[k] == kAsprsLowNoise || cloud.classes[k] == kAsprsHighNoise)) {
+      ++noise;
+    } else {
       points.push_back(p);
       lo = lo.cwiseMin(p.cast<double>());
       hi = hi.cwiseMax(p.cast<double>());
     }
+  }
   if (points.empty())
-    throw InputError(what + ": none of the " + std::to_string(cloud.positions.size()) +
-                     " points has finite coordinates (all NaN or infinite)");
+    throw InputError(what + ": none of the " + std::to_string(cloud.positions.size()) + " points is usable (" +
+                     std::to_string(nonfinite) + " not finite, " + std::to_string(noise) +
+                     " classified as noise, dropped by proxy.drop_noise)");
+  if (noise || cloud.withheld)
+    spdlog::info("proxy: left out {} noise points (ASPRS classes 7 and 18; proxy.drop_noise) and {} withheld points",
+                 noise, cloud.withheld);
   proxy.statistics["points"] = points.size();
+  proxy.statistics["points_dropped_noise"] = noise;
+  proxy.statistics["points_withheld"] = cloud.withheld;
   if (cloud.classes.size() == cloud.positions.size()) proxy.ground = ground_from_ground_class(cloud, lo, hi, proxy);
-  proxy.statistics["points_dropped_nonfinite"] = cloud.positions.size() - points.size();
+  proxy.statistics["points_dropped_nonfinite"] = nonfinite;
   // The reader's shift to the cloud's centre comes after the file's own offset (proxy.crs_offset).
   proxy.georeference.origin += cloud.origin;
   if (!cloud.crs.empty()) {
@@ -380,6 +401,9 @@ const OptionSchema<ProxyOptions>& proxy_option_schema() {
                   "(point_cloud)");
     s.field("lod", &O::lod).describe("cityjson: level of detail to use (e.g. 2 or 1.2); empty = each building's highest");
     s.field("median_filter", &O::median_filter).describe("3x3 median filter of the height map against outliers");
+    s.field("drop_noise", &O::drop_noise)
+        .describe("point_cloud: leave out points classified as noise (ASPRS classes 7 low noise and 18 high noise: "
+                  "birds, clouds, multipath returns); false keeps them, as obstacles too");
     s.field("fill_holes", &O::fill_holes)
         .describe("fill cells without data from their neighbours (§4.1); mesh and cityjson inputs set uncovered cells "
                   "to their lowest height instead");

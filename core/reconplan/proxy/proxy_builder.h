@@ -39,6 +39,7 @@ struct ProxyOptions {
   double gsd_m = 0;               ///< 0: 0.1 m for a nadir capture, estimated for a point cloud
   std::string lod;                ///< CityJSON LoD; empty: highest
   bool median_filter = true;
+  bool drop_noise = true;         ///< point_cloud: leave out ASPRS classes 7 (low noise) and 18 (high noise)
   bool fill_holes = true;
   double discontinuity_m = 0;     ///< 0: three cells
   bool simplify = true;
