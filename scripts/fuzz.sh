@@ -59,7 +59,7 @@ objects=()
 for f in "${sources[@]}"; do objects+=("$out/obj/$(echo "${f%.cpp}" | tr / _).o"); done
 # Objects get the sanitizer and coverage instrumentation but no libFuzzer main (fuzzer-no-link).
 printf '%s\n' "${sources[@]}" | xargs -P "$jobs" -I{} bash -c '
-  obj="$0/obj/$(echo "${1%.cpp}" | tr / _).o"; shift 2
+  obj="$0/obj/$(echo "${1%.cpp}" | tr / _).o"; shift  # $0 = the output folder, $1 = the source, then the command
   "$@" -fsanitize=fuzzer-no-link -c "{}" -o "$obj" || { echo "failed: {}" >&2; exit 1; }' \
   "$out" "{}" "${launcher[@]}" "$CXX" "${flags[@]}" || { echo "fuzz.sh: some sources did not compile" >&2; exit 1; }
 rm -f "$out/libreconplan_fuzz.a"
@@ -72,15 +72,28 @@ done
 [ "$build_only" = 1 ] && exit 0
 
 python3 tests/fuzz/make_seeds.py . "$out/corpus"
+# libFuzzer's -timeout is wall time: an input still running after it is reported as a hang. Real
+# inputs take milliseconds; the margin keeps a loaded machine from reporting false hangs.
+timeout_s="${FUZZ_TIMEOUT_S:-60}"
+failed=()
 for t in "${targets[@]}"; do
   echo "== $t: fuzzing for $seconds s"
   mkdir -p "$out/corpus/$t" "$out/findings/$t"
   log="$out/$t.log"
   set +e
-  (cd "$out/findings/$t" && "../../$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  (cd "$out/findings/$t" && "../../$t" -max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048 \
      -max_len=65536 -print_final_stats=1 "../../corpus/$t") >"$log" 2>&1
   rc=$?
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   echo "   $t: exit $rc, $execs executions in $seconds s, corpus $(ls "$out/corpus/$t" | wc -l) files, findings: $(ls "$out/findings/$t" | wc -l)"
+  [ "$rc" = 0 ] || failed+=("$t")
 done
+# A finding (crash, sanitizer report, leak, hang, out-of-memory) fails the run: CI runs this.
+if [ ${#failed[@]} -gt 0 ]; then
+  for t in "${failed[@]}"; do
+    grep -m3 -E "ERROR|SUMMARY|runtime error" "$out/$t.log" | sed "s/^/   $t: /" >&2 || true
+    echo "fuzz.sh: $t found an input that fails (log $out/$t.log); reproduce with $out/$t $out/findings/$t/<file> and turn it into a regression test (tests/fuzz/README.md)" >&2
+  done
+  exit 1
+fi

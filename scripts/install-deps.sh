@@ -29,7 +29,7 @@ packages=(
   chromium python3                 # the bad-input catalogue (tests/catalogue); the report's browser test (tests/report)
   clang-format                     # scripts/check-format.sh (clang-format 14)
 )
-# Only for scripts/fuzz.sh (libFuzzer targets, not part of the build or CI): `--fuzz` adds them.
+# For scripts/fuzz.sh (the libFuzzer targets; scripts/test.sh runs them briefly): `--fuzz` adds them.
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 
 is_installed() {
