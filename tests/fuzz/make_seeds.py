@@ -112,3 +112,14 @@ put("fuzz_cityjson", "templates.city.json",
     ' "t2": {"type": "CityFurniture", "geometry": [' + instance % 9 + ']}},'
     ' "vertices": [[0,0,0],[1000,0,0],[1000,1000,0],[0,1000,0],[0,0,600],[1000,0,600],[1000,1000,600],[0,1000,600],'
     '[3000,4000,0],[5000,0,0]]}\n')
+
+# The same kind of model as a CityJSONSeq: a header line, then one CityJSONFeature per line.
+put("fuzz_cityjson", "sequence.city.jsonl",
+    '{"type": "CityJSON", "version": "2.0", "transform": {"scale": [0.01, 0.01, 0.01], "translate": [85000, 446000, 0]},'
+    ' "geometry-templates": {"templates": [{"type": "MultiSurface", "lod": "2", "boundaries": ' + faces + '}],'
+    ' "vertices-templates": ' + str([list(v) for v in CUBE_V]) + '}, "CityObjects": {}, "vertices": []}\n'
+    '{"type": "CityJSONFeature", "id": "b", "CityObjects": {"b": {"type": "Building", "geometry": [{"type": "Solid",'
+    ' "lod": "1", "boundaries": [' + faces + ']}]}}, "vertices": [[0,0,0],[1000,0,0],[1000,1000,0],[0,1000,0],'
+    '[0,0,600],[1000,0,600],[1000,1000,600],[0,1000,600]]}\n'
+    '{"type": "CityJSONFeature", "id": "t", "CityObjects": {"t": {"type": "SolitaryVegetationObject", "geometry": [' +
+    instance % 0 + ']}}, "vertices": [[3000,4000,0]]}\n')

@@ -1,5 +1,6 @@
 // CityJSON: with and without `transform`, LoD selection, holes, reference systems, the two real
 // samples in tests/data/cityjson, and models without buildings.
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -289,6 +290,78 @@ TEST(CityJson, MalformedGeometryInstancesAreRejected) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("instance.json"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The same model as one CityJSON document and as a CityJSONSeq (header line, one feature per line,
+// each with its own vertices numbered from 0): the readers must agree.
+TEST(CityJson, ReadsCityJsonSeqAsTheEquivalentDocument) {
+  testing::ScratchDir dir;
+  const std::string transform = R"("transform": {"scale": [0.01, 0.01, 0.01], "translate": [155000, 463000, 0]},
+      "metadata": {"referenceSystem": "https://www.opengis.net/def/crs/EPSG/0/7415"})";
+  const std::string matrix = "2,0,0,0, 0,2,0,0, 0,0,5,0, 0,0,0,1";
+  const std::string b1 = R"({"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" +
+                         box_boundaries(0) + "}]}";
+  // Integer vertices: box 1 at the origin, box 2 at (20 m, 0), the tree's reference point at (40 m, 5 m).
+  const std::string v1 = "[0,0,0],[1000,0,0],[1000,1000,0],[0,1000,0],[0,0,600],[1000,0,600],[1000,1000,600],[0,1000,600]";
+  const std::string v2 = "[2000,0,0],[3000,0,0],[3000,1000,0],[2000,1000,0],[2000,0,900],[3000,0,900],[3000,1000,900],"
+                         "[2000,1000,900],[4000,500,0]";
+  auto b2 = [&](int base) {
+    return R"({"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": )" + box_boundaries(base) +
+           "}]}";
+  };
+  const std::string templates = cube_templates("2");
+  const std::string document = R"({"type": "CityJSON", "version": "2.0", )" + transform + ", " + templates +
+                               R"("CityObjects": {"b1": )" + b1 + R"(, "b2": )" + b2(8) + R"(, "t": )" + tree(16, matrix) +
+                               R"(}, "vertices": [)" + v1 + "," + v2 + "]}";
+  auto one_line = [](std::string json) {  // each document of a sequence is one line
+    std::replace(json.begin(), json.end(), '\n', ' ');
+    return json + "\n";
+  };
+  const std::string sequence =
+      one_line(R"({"type": "CityJSON", "version": "2.0", )" + transform + ", " + templates +
+               R"( "CityObjects": {}, "vertices": []})") +
+      one_line(R"({"type": "CityJSONFeature", "id": "b1", "CityObjects": {"b1": )" + b1 + R"(}, "vertices": [)" + v1 +
+               "]}") +
+      "\n" +
+      one_line(R"({"type": "CityJSONFeature", "id": "b2", "CityObjects": {"b2": )" + b2(0) + R"(, "t": )" +
+               tree(8, matrix) + R"(}, "vertices": [)" + v2 + "]}");
+  // The document on one line, as a minified file: a whole document on the first line is not a sequence.
+  const std::string minified = one_line(document);
+  const CityModel whole = read_cityjson(dir.write("whole.city.json", document));
+  for (const auto& [name, text] : {std::pair{"seq.city.jsonl", sequence}, std::pair{"min.city.json", minified}}) {
+    const CityModel m = read_cityjson(dir.write(name, text));
+    EXPECT_EQ(m.buildings, 2u) << name;
+    EXPECT_EQ(m.objects_by_type, whole.objects_by_type) << name;
+    EXPECT_EQ(m.triangles_by_type, whole.triangles_by_type) << name;
+    EXPECT_EQ(m.georeference.epsg, 7415) << name;
+    EXPECT_EQ(m.georeference.origin, whole.georeference.origin) << name;
+    const Box3f a = bounding_box(m.mesh), b = bounding_box(whole.mesh);
+    EXPECT_LT((a.min() - b.min()).norm() + (a.max() - b.max()).norm(), 1e-4f) << name;
+    EXPECT_NEAR(surface_area(m.mesh), surface_area(whole.mesh), 1e-3) << name;
+  }
+  // The tree: the cube scaled 2 × 2 × 5 at (155040, 463005, 0); the second box 9 m high.
+  EXPECT_EQ(whole.triangles_by_type.at("SolitaryVegetationObject"), 12u);
+  EXPECT_NEAR(bounding_box(whole.mesh).max().z(), 9.0, 1e-4);
+  EXPECT_NEAR(bounding_box(whole.mesh).max().x() + whole.georeference.origin.x(), 155042.0 + 10.0, 1e-3);  // + plane
+
+  const std::string header = R"({"type": "CityJSON", "version": "2.0", "CityObjects": {}, "vertices": []})";
+  std::string feature = R"({"type": "CityJSONFeature", "id": "b1", "CityObjects": {"b1": )" + b1 +
+                        R"(}, "vertices": [)" + box_vertices(0, 0, 6) + "]}";
+  std::replace(feature.begin(), feature.end(), '\n', ' ');
+  const std::pair<std::string, std::string> bad[] = {
+      {header + "\n" + feature + "\n{not json\n", "line 3: invalid JSON"},
+      {header + "\n" + feature + "\n" + feature + "\n", "line 3: city object 'b1' is in two features"},
+      {header + "\n" + R"({"type": "CityJSONFeature", "CityObjects": {}})" + "\n", "line 2: not a CityJSONFeature"},
+      {R"({"type": "Feature"})" "\n" + feature + "\n", "not a CityJSON file"},
+  };
+  for (const auto& [text, expected] : bad) {
+    try {
+      read_cityjson(dir.write("bad.city.jsonl", text));
+      ADD_FAILURE() << "must be rejected: " << expected;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.city.jsonl: " + expected), std::string::npos) << e.what();
     }
   }
 }

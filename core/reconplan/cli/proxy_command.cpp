@@ -87,7 +87,7 @@ proxy::ProxySource source_of(const ProxyCommandOptions& o) {
     case FileFormat::Unknown: break;
   }
   const std::string ext = lower(std::filesystem::path(o.input).extension().string());
-  if (ext == ".json" || ext == ".cityjson") return proxy::ProxySource::CityJson;
+  if (ext == ".json" || ext == ".cityjson" || ext == ".jsonl") return proxy::ProxySource::CityJson;
   // Content not recognised: the extension's reader says what is wrong ("not a PLY file ..."),
   // rather than GDAL saying it cannot read a raster.
   if (ext == ".ply" || ext == ".las" || ext == ".laz") return proxy::ProxySource::PointCloud;

@@ -1,6 +1,7 @@
 #include "reconplan/proxy/cityjson_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <limits>
 #include <fstream>
 #include <map>
@@ -100,6 +101,19 @@ class Reader {
     if (std::filesystem::is_directory(path_, ec)) fail("is a directory, not a CityJSON file (name the .json file)");
     std::ifstream in(path_);
     if (!in) fail("cannot open the CityJSON file");
+    // CityJSON Text Sequences (CityJSONSeq, .city.jsonl: 3DBAG, cjio export jsonl) hold a CityJSON
+    // header on the first line and one CityJSONFeature per line after it; a CityJSON file is one
+    // document, usually over many lines.
+    std::string first_line;
+    std::getline(in, first_line);
+    json header = json::parse(first_line, nullptr, /*allow_exceptions=*/false);
+    if (!header.is_discarded()) {  // the first line is a whole document: minified CityJSON, or a sequence
+      if (!header.is_object() || string_member(header, "type") != "CityJSON")
+        fail("not a CityJSON file (the top-level \"type\" must be \"CityJSON\")");
+      return has_more_text(in) ? read_sequence(std::move(header), in) : header;
+    }
+    in.clear();
+    in.seekg(0);
     json doc;
     try {
       doc = json::parse(in);
@@ -109,6 +123,66 @@ class Reader {
     if (!doc.is_object() || string_member(doc, "type") != "CityJSON")
       fail("not a CityJSON file (the top-level \"type\" must be \"CityJSON\")");
     return doc;
+  }
+
+  static bool has_more_text(std::istream& in) {
+    for (int c = in.peek(); c != std::char_traits<char>::eof(); c = in.peek()) {
+      if (!std::isspace(c)) return true;
+      in.get();
+    }
+    return false;
+  }
+
+  /// A CityJSONSeq as one CityJSON document: each feature's objects join CityObjects and its
+  /// vertices join the header's (the header's transform applies to all), its boundary indices
+  /// shifted by the vertices before it.
+  json read_sequence(json doc, std::istream& in) const {
+    json& objects = doc["CityObjects"];
+    json& vertices = doc["vertices"];
+    if (objects.is_null()) objects = json::object();
+    if (vertices.is_null()) vertices = json::array();
+    if (!objects.is_object() || !vertices.is_array())
+      fail("line 1: the CityJSONSeq header's 'CityObjects' must be an object and its 'vertices' an array");
+    std::string line;
+    for (std::size_t number = 2; std::getline(in, line); ++number) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      const std::string where = "line " + std::to_string(number) + ": ";
+      json feature;
+      try {
+        feature = json::parse(line);
+      } catch (const json::exception& e) {
+        fail(where + "invalid JSON in the CityJSONSeq (one CityJSONFeature per line): " + e.what());
+      }
+      const auto feature_objects = feature.is_object() ? feature.find("CityObjects") : feature.end();
+      const auto feature_vertices = feature.is_object() ? feature.find("vertices") : feature.end();
+      if (string_member(feature, "type") != "CityJSONFeature" || feature_objects == feature.end() ||
+          !feature_objects->is_object() || feature_vertices == feature.end() || !feature_vertices->is_array())
+        fail(where + "not a CityJSONFeature (a \"type\": \"CityJSONFeature\" object with 'CityObjects' and "
+             "'vertices')");
+      const std::uint64_t shift = vertices.size();
+      for (auto& [id, object] : feature_objects->items()) {
+        if (objects.contains(id)) fail(where + "city object '" + id + "' is in two features");
+        if (object.is_object()) {
+          if (const auto geometries = object.find("geometry"); geometries != object.end() && geometries->is_array())
+            for (json& geometry : *geometries)
+              if (geometry.is_object() && geometry.contains("boundaries")) shift_indices(geometry["boundaries"], shift);
+        }
+        objects[id] = std::move(object);
+      }
+      for (json& v : *feature_vertices) vertices.push_back(std::move(v));
+    }
+    return doc;
+  }
+
+  /// Adds `shift` to every vertex index of a boundary array (non-negative integers; anything else
+  /// is left for the index check to report).
+  static void shift_indices(json& boundaries, std::uint64_t shift) {
+    if (boundaries.is_array()) {
+      for (json& b : boundaries) shift_indices(b, shift);
+    } else if (boundaries.is_number_unsigned()) {
+      const std::uint64_t index = boundaries.get<std::uint64_t>();
+      if (index <= std::numeric_limits<std::uint64_t>::max() - shift) boundaries = index + shift;  // else out of range anyway
+    }
   }
 
   void read_reference_system(const json& doc) {

@@ -1,5 +1,6 @@
 #pragma once
 // CityJSON city models (1.0, 1.1, 2.0) → one triangle mesh of their buildings plus a ground plane.
+// A CityJSON file or a CityJSONSeq (.city.jsonl: a header line, then one CityJSONFeature per line).
 // Vertices are decoded with the file's `transform` (integer vertices × scale + translate) where it
 // has one; `metadata.referenceSystem` is kept. Of each city object the geometry of the selected
 // LoD is used (by default its highest); Solid, MultiSolid, CompositeSolid, MultiSurface and
