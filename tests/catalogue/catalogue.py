@@ -305,6 +305,51 @@ city("vertex_outlier", CJ + '"CityObjects": {"b": {"type": "Building", "geometry
      "city.json")
 city("number_overflow", CJ + '"CityObjects": {}, "vertices": [[0, 0, 1e400]]}', "city.json")
 city("truncated", CJ + '"CityObjects": {"b": {"type": "Buil', "city.json")
+# geometry templates: trees and furniture placed by GeometryInstance
+CUBE_TEMPLATE = ('"geometry-templates": {"templates": [{"type": "MultiSurface", "lod": "1", "boundaries": '
+                 '[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]}], "vertices-templates": '
+                 '[[0,0,0],[1,0,0],[1,1,0],[0,1,0],[0,0,1],[1,0,1],[1,1,1],[0,1,1]]}, ')
+BUILDING = ('"b": {"type": "Building", "geometry": [{"type": "MultiSurface", "lod": "2", "boundaries": [[[0, 1, 2]]]}]}')
+ID4 = "[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]"
+
+
+def tree(template, reference, matrix):
+    return ('"t": {"type": "SolitaryVegetationObject", "geometry": [{"type": "GeometryInstance", "template": '
+            f'{template}, "boundaries": {reference}, "transformationMatrix": {matrix}}}]}}')
+
+
+VERTS = '"vertices": [[0,0,0],[10,0,0],[0,10,5]]}'
+city("instance_template_beyond", CJ + CUBE_TEMPLATE + '"CityObjects": {' + BUILDING + ", " + tree(3, "[0]", ID4) + "}, "
+     + VERTS, "needs 'template'")
+city("instance_without_templates", CJ + '"CityObjects": {' + BUILDING + ", " + tree(0, "[0]", ID4) + "}, " + VERTS,
+     "needs 'template'")
+city("instance_reference_beyond", CJ + CUBE_TEMPLATE + '"CityObjects": {' + BUILDING + ", " + tree(0, "[7]", ID4) +
+     "}, " + VERTS, "reference point")
+city("instance_matrix_short", CJ + CUBE_TEMPLATE + '"CityObjects": {' + BUILDING + ", " + tree(0, "[0]", "[1, 0, 0]") +
+     "}, " + VERTS, "16 numbers")
+city("instance_matrix_projective", CJ + CUBE_TEMPLATE + '"CityObjects": {' + BUILDING + ", " +
+     tree(0, "[0]", "[1,0,0,0, 0,1,0,0, 0,0,1,0, 1,0,0,1]") + "}, " + VERTS, "affine")
+city("templates_not_object", CJ + '"geometry-templates": [], "CityObjects": {' + BUILDING + "}, " + VERTS,
+     "'geometry-templates' needs")
+city("control_instance", CJ + CUBE_TEMPLATE + '"CityObjects": {' + BUILDING + ", " + tree(0, "[1]", ID4) + "}, " +
+     VERTS, "", rc=0)
+
+
+# CityJSONSeq: a header line, then one CityJSONFeature per line
+def city_seq(name, lines, expect, rc=2):
+    case("cityjson", name, ["proxy", "--input", "{d}/city.city.jsonl", "-o", "{d}/out"], rc, expect,
+         {"city.city.jsonl": "\n".join(lines) + "\n"})
+
+
+SEQ_HEADER = CJ + '"CityObjects": {}, "vertices": []}'
+FEATURE = ('{"type": "CityJSONFeature", "id": "b", "CityObjects": {' + BUILDING + '}, '
+           '"vertices": [[0,0,0],[10,0,0],[0,10,5]]}')
+city_seq("seq_bad_line", [SEQ_HEADER, FEATURE, '{"type": "CityJSONFeature", "CityObj'], "city.city.jsonl: line 3")
+city_seq("seq_duplicate_object", [SEQ_HEADER, FEATURE, FEATURE], "'b' is in two features")
+city_seq("seq_not_a_feature", [SEQ_HEADER, '{"type": "Feature", "geometry": null}'], "line 2: not a CityJSONFeature")
+city_seq("seq_index_beyond_feature", [SEQ_HEADER, FEATURE, FEATURE.replace('"b"', '"c"').replace("[[[0, 1, 2]]]", "[[[0, 1, 3]]]")],
+         "line 3: object c: vertex index 3 out of range (the feature has 3 vertices")
+city_seq("control_seq", [SEQ_HEADER, FEATURE], "", rc=0)
 case("cityjson", "is_directory", ["proxy", "--input", "{d}/adir.json", "-o", "{d}/out"], 2, "adir.json",
      mkdirs=("adir.json",))
 case("cityjson", "plan_is_directory", ["plan", "--set", "proxy.source=cityjson", "--set", "proxy.path={d}/adir.json",

@@ -2,6 +2,7 @@
 // samples in tests/data/cityjson, and models without buildings.
 #include <algorithm>
 #include <iomanip>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -350,11 +351,15 @@ TEST(CityJson, ReadsCityJsonSeqAsTheEquivalentDocument) {
   std::string feature = R"({"type": "CityJSONFeature", "id": "b1", "CityObjects": {"b1": )" + b1 +
                         R"(}, "vertices": [)" + box_vertices(0, 0, 6) + "]}";
   std::replace(feature.begin(), feature.end(), '\n', ' ');
+  std::string beyond = std::regex_replace(feature, std::regex("\"b1\""), "\"b2\"");
+  beyond.replace(beyond.find("[[[[0"), 5, "[[[[9");  // the first vertex of b2's first ring: 9 of 8
   const std::pair<std::string, std::string> bad[] = {
       {header + "\n" + feature + "\n{not json\n", "line 3: invalid JSON"},
       {header + "\n" + feature + "\n" + feature + "\n", "line 3: city object 'b1' is in two features"},
       {header + "\n" + R"({"type": "CityJSONFeature", "CityObjects": {}})" + "\n", "line 2: not a CityJSONFeature"},
       {R"({"type": "Feature"})" "\n" + feature + "\n", "not a CityJSON file"},
+      // Indices of the second feature beyond its own vertices (into the first's): an error, not a wrong mesh.
+      {header + "\n" + feature + "\n" + beyond, "line 3: object b2: vertex index 9 out of range (the feature has 8 vertices"},
   };
   for (const auto& [text, expected] : bad) {
     try {

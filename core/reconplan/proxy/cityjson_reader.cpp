@@ -159,13 +159,14 @@ class Reader {
           !feature_objects->is_object() || feature_vertices == feature.end() || !feature_vertices->is_array())
         fail(where + "not a CityJSONFeature (a \"type\": \"CityJSONFeature\" object with 'CityObjects' and "
              "'vertices')");
-      const std::uint64_t shift = vertices.size();
+      const std::uint64_t shift = vertices.size(), count = feature_vertices->size();
       for (auto& [id, object] : feature_objects->items()) {
         if (objects.contains(id)) fail(where + "city object '" + id + "' is in two features");
         if (object.is_object()) {
           if (const auto geometries = object.find("geometry"); geometries != object.end() && geometries->is_array())
             for (json& geometry : *geometries)
-              if (geometry.is_object() && geometry.contains("boundaries")) shift_indices(geometry["boundaries"], shift);
+              if (geometry.is_object() && geometry.contains("boundaries"))
+                shift_indices(geometry["boundaries"], shift, count, where + "object " + id);
         }
         objects[id] = std::move(object);
       }
@@ -174,14 +175,18 @@ class Reader {
     return doc;
   }
 
-  /// Adds `shift` to every vertex index of a boundary array (non-negative integers; anything else
-  /// is left for the index check to report).
-  static void shift_indices(json& boundaries, std::uint64_t shift) {
+  /// Adds `shift` to every vertex index of a feature's boundary array; an index must name one of
+  /// the feature's own `count` vertices (anything that is not a non-negative integer is left for
+  /// the index check to report).
+  void shift_indices(json& boundaries, std::uint64_t shift, std::uint64_t count, const std::string& where) const {
     if (boundaries.is_array()) {
-      for (json& b : boundaries) shift_indices(b, shift);
+      for (json& b : boundaries) shift_indices(b, shift, count, where);
     } else if (boundaries.is_number_unsigned()) {
       const std::uint64_t index = boundaries.get<std::uint64_t>();
-      if (index <= std::numeric_limits<std::uint64_t>::max() - shift) boundaries = index + shift;  // else out of range anyway
+      if (index >= count)
+        fail(where + ": vertex index " + std::to_string(index) + " out of range (the feature has " +
+             std::to_string(count) + " vertices; a CityJSONFeature numbers its own vertices from 0)");
+      boundaries = index + shift;
     }
   }
 
