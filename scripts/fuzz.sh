@@ -75,17 +75,28 @@ python3 tests/fuzz/make_seeds.py . "$out/corpus"
 # libFuzzer's -timeout is wall time: an input still running after it is reported as a hang. Real
 # inputs take milliseconds; the margin keeps a loaded machine from reporting false hangs.
 timeout_s="${FUZZ_TIMEOUT_S:-60}"
+# The targets run side by side, $jobs at a time (one process each), each for $seconds s.
+fuzz_one() {
+  local t=$1
+  mkdir -p "$out/corpus/$t" "$out/findings/$t"
+  local rc=0
+  (cd "$out/findings/$t" && "../../$t" -max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048 \
+     -max_len=65536 -print_final_stats=1 "../../corpus/$t") >"$out/$t.log" 2>&1 || rc=$?
+  echo "$rc" >"$out/$t.rc"
+}
+echo "== fuzzing ${targets[*]}: $seconds s each, $jobs at a time"
+running=0
+for t in "${targets[@]}"; do
+  rm -f "$out/$t.rc"
+  fuzz_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
+done
+wait
 failed=()
 for t in "${targets[@]}"; do
-  echo "== $t: fuzzing for $seconds s"
-  mkdir -p "$out/corpus/$t" "$out/findings/$t"
-  log="$out/$t.log"
-  set +e
-  (cd "$out/findings/$t" && "../../$t" -max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048 \
-     -max_len=65536 -print_final_stats=1 "../../corpus/$t") >"$log" 2>&1
-  rc=$?
-  set -e
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  rc=$(cat "$out/$t.rc" 2>/dev/null || echo "?")
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$out/$t.log" | grep -o '[0-9]*$' || echo "?")
   echo "   $t: exit $rc, $execs executions in $seconds s, corpus $(ls "$out/corpus/$t" | wc -l) files, findings: $(ls "$out/findings/$t" | wc -l)"
   [ "$rc" = 0 ] || failed+=("$t")
 done
