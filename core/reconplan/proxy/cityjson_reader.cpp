@@ -190,6 +190,13 @@ class Reader {
     }
   }
 
+  /// A vertex of the file or of its templates: an array of three numbers (`what` names it).
+  Vec3d three_numbers(const json& v, const std::string& what) const {
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+      fail(what + " is not an array of three numbers");
+    return Vec3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  }
+
   void read_reference_system(const json& doc) {
     const auto metadata = doc.find("metadata");
     if (metadata == doc.end() || !metadata->is_object()) return;
@@ -215,11 +222,7 @@ class Reader {
     if (vertices == doc.end() || !vertices->is_array()) fail("no 'vertices' array");
     vertices_.reserve(vertices->size());
     for (std::size_t k = 0; k < vertices->size(); ++k) {
-      const json& v = (*vertices)[k];
-      if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-        fail("vertex " + std::to_string(k) + " is not an array of three numbers");
-      Vec3d p(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
-      p = p.cwiseProduct(scale) + translate;
+      const Vec3d p = three_numbers((*vertices)[k], "vertex " + std::to_string(k)).cwiseProduct(scale) + translate;
       if (!p.allFinite()) fail("vertex " + std::to_string(k) + " is not finite");
       vertices_.push_back(p);
     }
@@ -240,10 +243,7 @@ class Reader {
     templates_ = &*templates;
     template_vertices_.reserve(vertices->size());
     for (std::size_t k = 0; k < vertices->size(); ++k) {
-      const json& v = (*vertices)[k];
-      if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-        fail("template vertex " + std::to_string(k) + " is not an array of three numbers");
-      const Vec3d p(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+      const Vec3d p = three_numbers((*vertices)[k], "template vertex " + std::to_string(k));
       if (!p.allFinite()) fail("template vertex " + std::to_string(k) + " is not finite");
       template_vertices_.push_back(p);
     }
