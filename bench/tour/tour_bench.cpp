@@ -2,6 +2,9 @@
 // block with box buildings: tour length against the Held-Karp 1-tree lower bound (and the
 // optimum on a small instance), solve time, rerouted legs, flights and estimated flight time.
 //   reconplan_tour_bench [--views 600,1000] [--seed 1] [--z 20,50] [--json out.json]
+// With --views-file PLAN/views.csv (or .json) it times only the two_opt plugin, with its defaults,
+// on those views (a district's or a city's: the tour stage of a large plan without the plan), from
+// a home at the south-west corner of their bounding box at the lowest view's height.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "reconplan/io/view_io.h"
 #include "reconplan/plugin/plugin_registry.h"
 #include "reconplan/tour/tour_bounds.h"
 #include "reconplan/tour/tour_legs.h"
@@ -102,6 +106,35 @@ nlohmann::json run_solver(const PluginRegistry& registry, const std::string& nam
           {"estimated_flight_time_min", trajectory.duration_s / 60.0}};
 }
 
+/// The two_opt plugin's tour of the views in `path` (no airspace: straight legs), timed.
+int time_views_file(const PluginRegistry& registry, const std::string& path, std::uint64_t seed,
+                    const std::string& json_path) {
+  const std::vector<ViewPose> views = read_views(path);
+  TourProblem problem;
+  Vec3d low = views.empty() ? Vec3d::Zero() : views.front().position;
+  for (const auto& v : views) {
+    problem.stops.push_back(v.position);
+    low = low.cwiseMin(v.position);
+  }
+  problem.home = low;
+  problem.seed = seed;
+  auto solver = registry.create<TourSolver>(
+      "two_opt", default_parameters(registry.get(PluginKind::Tour, "two_opt").schema, "tour 'two_opt'"));
+  const auto t0 = std::chrono::steady_clock::now();
+  solver->setup(problem);
+  const TourResult tour = solver->solve(Termination{});
+  const double seconds = seconds_since(t0);
+  std::printf("%s: %zu views, two_opt tour %.1f m in %.2f s (%d restarts)\n", path.c_str(), views.size(), tour.length_m,
+              seconds, tour.details.value("restarts_run", 0));
+  if (!json_path.empty()) {
+    std::ofstream(json_path) << nlohmann::json{{"views_file", path}, {"views", views.size()}, {"tour_length_m", tour.length_m},
+                                               {"solve_time_s", seconds}, {"details", tour.details}}
+                                    .dump(2)
+                             << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace reconplan
 
@@ -109,7 +142,7 @@ int main(int argc, char** argv) {
   using namespace reconplan;
   std::vector<std::size_t> sizes{600, 1000};
   std::uint64_t seed = 1;
-  std::string json_path;
+  std::string json_path, views_file;
   double z_min = 20.0, z_max = 50.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
@@ -130,14 +163,18 @@ int main(int argc, char** argv) {
       z_max = std::stod(value.substr(comma + 1));
     } else if (key == "--json") {
       json_path = value;
+    } else if (key == "--views-file") {
+      views_file = value;
     } else {
-      std::fprintf(stderr, "usage: %s [--views 600,1000] [--seed 1] [--z 20,50] [--json out.json]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--views 600,1000] [--seed 1] [--z 20,50] [--json out.json] [--views-file views.csv]\n",
+                   argv[0]);
       return 2;
     }
   }
   spdlog::set_level(spdlog::level::warn);
   try {
     const PluginRegistry registry = PluginRegistry::discover();
+    if (!views_file.empty()) return time_views_file(registry, views_file, seed, json_path);
     const BlockAirspace airspace = make_block(seed);
     const Vec3d home = auto_home(airspace);
     nlohmann::json report{{"scene", "110 x 110 m block, 16 box buildings 15-42 m"},
