@@ -60,7 +60,7 @@ TEST(TwoOpt, BeatsNearestNeighbourOnRandomInstances) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const auto nodes = random_nodes(300, seed);
     const auto cost = euclidean_cost(nodes);
-    const double nn = tour_cost(nearest_neighbour_tour(nodes.size(), cost), cost);
+    const double nn = tour_cost(nearest_neighbour_tour(nodes), cost);
     LocalSearchOptions options;
     options.restarts = 3;
     options.seed = seed;

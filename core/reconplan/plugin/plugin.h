@@ -22,8 +22,10 @@ namespace reconplan {
 /// PluginAbi.VersionMovesWithTheInterfaceHeaders (tests/plugin/plugin_abi_test.cpp) fails when the
 /// interface headers change without it moving (record: plugin_abi.txt). 2: Backend's vtable
 /// (BackendSpecs, move_views pure) and BackendBase. 4: Heuristic's vtable (specs() and
-/// HeuristicSpecs in place of has_device_code()).
-inline constexpr int kPluginAbiVersion = 4;
+/// HeuristicSpecs in place of has_device_code()). 5: tsp::LocalSearchOptions lost start_cost (tour
+/// plugins pass it to improve_tour; the header is outside the hashed roots, so this one was moved
+/// by hand).
+inline constexpr int kPluginAbiVersion = 5;
 
 enum class PluginKind { Heuristic, Backend, Optimizer, Tour };
 const char* plugin_kind_name(PluginKind kind);     ///< "heuristic", "backend", "optimizer", "tour"

@@ -4,8 +4,10 @@
 #include <deque>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 
+#include "reconplan/tour/node_tree.h"
 #include "reconplan/util/error.h"
 
 namespace reconplan::tsp {
@@ -46,29 +48,54 @@ class CyclicTour {
     }
   }
 
-  /// Rebuilds the array after an Or-opt move: the segment seg_first..seg_last (forward) is
-  /// removed and inserted between `after` and its successor, reversed if asked.
+  /// The node at position k counted from the origin (see move_segment).
+  std::uint32_t at(std::size_t k) const { return tour_[(origin_ + k) % size()]; }
+
+  /// An Or-opt move: the segment seg_first..seg_last (forward) is taken out and inserted between
+  /// `after` and its successor, reversed if asked. Only the segment and the shorter stretch of
+  /// tour between its old and new place are rewritten (not the whole array: a district tour has
+  /// 99,202 stops). The origin then moves to the node that followed the segment, so positions
+  /// counted from it are those of the tour rebuilt from there, which is what Or-opt's sweep
+  /// continues on.
   void move_segment(std::uint32_t seg_first, std::uint32_t seg_last, std::uint32_t after, bool reversed) {
+    const std::size_t n = size();
+    const std::size_t length = (pos_[seg_last] + n - pos_[seg_first]) % n + 1;
     std::vector<std::uint32_t> segment;
+    segment.reserve(length);
     for (std::uint32_t v = seg_first;; v = next(v)) {
       segment.push_back(v);
       if (v == seg_last) break;
     }
     if (reversed) std::reverse(segment.begin(), segment.end());
-    std::vector<std::uint32_t> rebuilt;
-    rebuilt.reserve(size());
-    // Walk the cycle from the node after the segment; it ends at the node before it.
-    for (std::uint32_t v = next(seg_last); v != seg_first; v = next(v)) {
-      rebuilt.push_back(v);
-      if (v == after) rebuilt.insert(rebuilt.end(), segment.begin(), segment.end());
+    const std::uint32_t following = next(seg_last);
+    const std::size_t ahead = (pos_[after] + n - pos_[following]) % n + 1;  // following .. after
+    std::vector<std::uint32_t> block;
+    std::size_t write;  // where the rewritten stretch starts
+    if (ahead <= n - length - ahead) {
+      // following .. after close the gap; the segment goes behind them.
+      for (std::size_t k = 0; k < ahead; ++k) block.push_back(tour_[(pos_[following] + k) % n]);
+      write = pos_[seg_first];
+      block.insert(block.end(), segment.begin(), segment.end());
+    } else {
+      // The nodes from after's successor to the segment's predecessor move up behind it.
+      const std::size_t behind = n - length - ahead;
+      const std::size_t first = (pos_[after] + 1) % n;
+      block = segment;
+      for (std::size_t k = 0; k < behind; ++k) block.push_back(tour_[(first + k) % n]);
+      write = first;
     }
-    tour_ = std::move(rebuilt);
-    for (std::size_t i = 0; i < tour_.size(); ++i) pos_[tour_[i]] = static_cast<std::uint32_t>(i);
+    for (std::size_t k = 0; k < block.size(); ++k) {
+      const std::size_t at_pos = (write + k) % n;
+      tour_[at_pos] = block[k];
+      pos_[block[k]] = static_cast<std::uint32_t>(at_pos);
+    }
+    origin_ = pos_[following];
   }
 
  private:
   Tour& tour_;
   std::vector<std::uint32_t> pos_;
+  std::size_t origin_ = 0;
 };
 
 void rotate_to_depot(Tour& tour) {
@@ -95,46 +122,25 @@ void LocalSearchOptions::check() const {
 }
 
 std::vector<std::vector<std::uint32_t>> nearest_neighbour_lists(const std::vector<Vec3d>& nodes, int k) {
-  const std::size_t n = nodes.size();
-  const std::size_t kk = std::min<std::size_t>(static_cast<std::size_t>(std::max(k, 0)), n > 0 ? n - 1 : 0);
-  std::vector<std::vector<std::uint32_t>> lists(n);
-  std::vector<std::pair<double, std::uint32_t>> candidates;
-  for (std::size_t i = 0; i < n; ++i) {
-    candidates.clear();
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j != i) candidates.emplace_back((nodes[i] - nodes[j]).squaredNorm(), static_cast<std::uint32_t>(j));
-    }
-    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(kk), candidates.end());
-    lists[i].reserve(kk);
-    for (std::size_t m = 0; m < kk; ++m) lists[i].push_back(candidates[m].second);
-  }
+  const NodeTree tree(nodes);
+  std::vector<std::vector<std::uint32_t>> lists(nodes.size());
+  const auto kk = static_cast<std::size_t>(std::max(k, 0));
+  for (std::size_t i = 0; i < nodes.size(); ++i) lists[i] = tree.nearest(static_cast<std::uint32_t>(i), kk);
   return lists;
 }
 
-Tour nearest_neighbour_tour(std::size_t num_nodes, const CostFunction& cost, std::uint32_t first) {
+Tour nearest_neighbour_tour(const std::vector<Vec3d>& nodes, std::uint32_t first) {
   Tour tour;
-  if (num_nodes == 0) return tour;
-  tour.reserve(num_nodes);
-  std::vector<char> visited(num_nodes, 0);
+  if (nodes.empty()) return tour;
+  tour.reserve(nodes.size());
+  NodeTree unvisited(nodes);
   std::uint32_t current = first;
-  visited[current] = 1;
-  tour.push_back(current);
-  for (std::size_t step = 1; step < num_nodes; ++step) {
-    double best = std::numeric_limits<double>::infinity();
-    std::uint32_t best_node = 0;
-    bool found = false;
-    for (std::uint32_t j = 0; j < num_nodes; ++j) {
-      if (visited[j]) continue;
-      const double c = cost(current, j);
-      if (!found || c < best) {
-        best = c;
-        best_node = j;
-        found = true;
-      }
-    }
-    visited[best_node] = 1;
-    tour.push_back(best_node);
-    current = best_node;
+  for (;;) {
+    tour.push_back(current);
+    unvisited.remove(current);
+    const std::optional<std::uint32_t> next = unvisited.nearest_present(current);
+    if (!next) break;
+    current = *next;
   }
   rotate_to_depot(tour);
   return tour;
@@ -226,7 +232,7 @@ std::uint64_t or_opt(Tour& tour, const CostFunction& cost, const std::vector<Vec
   while (improved && !termination.should_stop()) {
     improved = false;
     for (std::size_t start_pos = 0; start_pos < n; ++start_pos) {
-      const std::uint32_t s1 = tour[start_pos];
+      const std::uint32_t s1 = cyc.at(start_pos);
       for (int length = 1; length <= max_segment_length; ++length) {
         if (static_cast<std::size_t>(length) + 3 > n) break;
         std::uint32_t s2 = s1;
@@ -296,11 +302,10 @@ LocalSearchResult improve_tour(const std::vector<Vec3d>& nodes, const CostFuncti
       break;
     }
     Tour tour;
-    const CostFunction& start_cost = options.start_cost ? options.start_cost : cost;
     if (restart == 0) {
-      tour = nearest_neighbour_tour(n, start_cost, 0);
+      tour = nearest_neighbour_tour(nodes, 0);
     } else if (options.start == StartTour::NearestNeighbour) {
-      tour = nearest_neighbour_tour(n, start_cost, static_cast<std::uint32_t>(rng() % n));
+      tour = nearest_neighbour_tour(nodes, static_cast<std::uint32_t>(rng() % n));
     } else {
       tour = random_tour(n, rng);
     }

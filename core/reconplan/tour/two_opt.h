@@ -34,10 +34,9 @@ struct LocalSearchOptions {
   int neighbours = 10;            ///< size of the neighbour lists (k nearest by distance)
   bool or_opt = true;             ///< Or-opt moves (segments of 1..max_segment_length) after 2-opt
   int max_segment_length = 3;
+  /// Nearest-neighbour start tours go by straight-line distance whatever the search's cost (for
+  /// collision-free path lengths that is what keeps them cheap).
   StartTour start = StartTour::NearestNeighbour;
-  /// Cost used to build the nearest-neighbour start tours (O(n²) evaluations); empty: the
-  /// search cost. Expensive costs (collision-free path lengths) pass the straight-line cost here.
-  CostFunction start_cost;
 
   /// Throws ConfigError naming the bad field.
   void check() const;
@@ -56,8 +55,9 @@ struct LocalSearchResult {
 /// For every node, the indices of its `k` nearest other nodes, nearest first (ties by index).
 std::vector<std::vector<std::uint32_t>> nearest_neighbour_lists(const std::vector<Vec3d>& nodes, int k);
 
-/// Greedy nearest-neighbour tour from `first` (rotated so that it starts with 0), by `cost`.
-Tour nearest_neighbour_tour(std::size_t num_nodes, const CostFunction& cost, std::uint32_t first = 0);
+/// Greedy nearest-neighbour tour from `first` by straight-line distance, the nearest unvisited
+/// node next (ties by index), rotated so that it starts with 0.
+Tour nearest_neighbour_tour(const std::vector<Vec3d>& nodes, std::uint32_t first = 0);
 
 /// Sum of the leg costs of the closed tour.
 double tour_cost(const Tour& tour, const CostFunction& cost);

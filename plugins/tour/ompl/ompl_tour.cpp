@@ -70,7 +70,6 @@ class OmplTour final : public TourSolver {
     const auto start = std::chrono::steady_clock::now();
     tsp::LocalSearchOptions options = options_;
     options.seed = seed_ != 0 ? seed_ : problem_.seed;
-    options.start_cost = tsp::euclidean_cost(nodes_);
     const tsp::CostFunction cost = [this](std::uint32_t i, std::uint32_t j) { return leg(i, j).cost; };
     const auto search = tsp::improve_tour(nodes_, cost, options, termination);
 
