@@ -74,15 +74,25 @@ double NodeTree::box_distance_sq(std::uint32_t i, const Box& box) const {
   return sum * kBoundMargin;
 }
 
+void NodeTree::push_children(std::uint32_t i, const TreeNode& t, std::vector<Pending>& stack) const {
+  // The nearer child is searched first (pushed last), so the answer tightens early; each child
+  // carries its bound, computed once.
+  const Pending left{t.left, box_distance_sq(i, tree_[t.left].box)};
+  const Pending right{t.right, box_distance_sq(i, tree_[t.right].box)};
+  stack.push_back(left.bound_sq <= right.bound_sq ? right : left);
+  stack.push_back(left.bound_sq <= right.bound_sq ? left : right);
+}
+
 std::vector<std::uint32_t> NodeTree::nearest(std::uint32_t i, std::size_t k) const {
   k = std::min(k, nodes_.empty() ? std::size_t(0) : nodes_.size() - 1);
   std::priority_queue<Candidate> best;  // the k best so far, worst on top
   if (k == 0) return {};
-  std::vector<std::int32_t> stack = {0};
+  std::vector<Pending> stack = {{0, 0.0}};
   while (!stack.empty()) {
-    const TreeNode& t = tree_[stack.back()];
+    const Pending p = stack.back();
     stack.pop_back();
-    if (best.size() == k && box_distance_sq(i, t.box) > best.top().key) continue;
+    const TreeNode& t = tree_[p.node];
+    if (best.size() == k && p.bound_sq > best.top().key) continue;
     if (t.left < 0) {
       for (std::uint32_t m = t.begin; m < t.end; ++m) {
         const std::uint32_t j = order_[m];
@@ -97,10 +107,7 @@ std::vector<std::uint32_t> NodeTree::nearest(std::uint32_t i, std::size_t k) con
       }
       continue;
     }
-    // The nearer child is searched first (pushed last), so the bound tightens early.
-    const double dl = box_distance_sq(i, tree_[t.left].box), dr = box_distance_sq(i, tree_[t.right].box);
-    stack.push_back(dl <= dr ? t.right : t.left);
-    stack.push_back(dl <= dr ? t.left : t.right);
+    push_children(i, t, stack);
   }
   std::vector<std::uint32_t> out(best.size());
   for (std::size_t m = out.size(); m-- > 0;) {
@@ -111,16 +118,17 @@ std::vector<std::uint32_t> NodeTree::nearest(std::uint32_t i, std::size_t k) con
 }
 
 std::optional<std::uint32_t> NodeTree::nearest_present(std::uint32_t i) const {
-  std::optional<Candidate> best;
-  std::vector<std::int32_t> stack = {0};
   if (tree_.empty()) return std::nullopt;
+  std::optional<Candidate> best;
+  std::vector<Pending> stack = {{0, 0.0}};
   while (!stack.empty()) {
-    const TreeNode& t = tree_[stack.back()];
+    const Pending p = stack.back();
     stack.pop_back();
+    const TreeNode& t = tree_[p.node];
     if (t.present == 0) continue;
     // Ranked by the distance itself (not its square), as the start tour's leg cost: two nodes
     // whose squares differ can have the same rounded distance, and then the smaller index wins.
-    if (best && std::sqrt(box_distance_sq(i, t.box)) > best->key) continue;
+    if (best && std::sqrt(p.bound_sq) > best->key) continue;
     if (t.left < 0) {
       for (std::uint32_t m = t.begin; m < t.end; ++m) {
         const std::uint32_t j = order_[m];
@@ -130,9 +138,7 @@ std::optional<std::uint32_t> NodeTree::nearest_present(std::uint32_t i) const {
       }
       continue;
     }
-    const double dl = box_distance_sq(i, tree_[t.left].box), dr = box_distance_sq(i, tree_[t.right].box);
-    stack.push_back(dl <= dr ? t.right : t.left);
-    stack.push_back(dl <= dr ? t.left : t.right);
+    push_children(i, t, stack);
   }
   if (!best) return std::nullopt;
   return best->node;

@@ -43,7 +43,13 @@ class NodeTree {
     std::int32_t parent = -1;
     std::uint32_t present = 0;  ///< nodes below it not removed
   };
+  /// A subtree still to search and the lower bound of its squared distances (0 for the root).
+  struct Pending {
+    std::int32_t node;
+    double bound_sq;
+  };
   std::int32_t build(std::uint32_t begin, std::uint32_t end, std::int32_t parent);
+  void push_children(std::uint32_t i, const TreeNode& t, std::vector<Pending>& stack) const;
   /// The smallest squared distance from node `i` to any point of the box (a lower bound of every
   /// squared distance to a node inside it, as computed for the node).
   double box_distance_sq(std::uint32_t i, const Box& box) const;
