@@ -6,7 +6,11 @@ if(NOT Python3_Interpreter_FOUND)
   message(STATUS "catalogue tests: no python3, skipped")
   return()
 endif()
-foreach(_group config output mesh cloud cityjson raster views trajectory plugin)
+# The groups come from the catalogue itself, so a new group cannot be left out of CTest.
+execute_process(COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/catalogue.py" --groups
+                OUTPUT_VARIABLE _groups OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/catalogue.py")
+foreach(_group IN LISTS _groups)
   add_test(NAME "catalogue.${_group}"
            COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/catalogue.py" "$<TARGET_FILE:reconplan>" ${_group})
   set_tests_properties("catalogue.${_group}" PROPERTIES TIMEOUT 300 LABELS catalogue)

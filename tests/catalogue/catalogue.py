@@ -8,7 +8,7 @@ ends the way a user needs:
   * exactly one "[error]" line on stderr, naming the input (`expect` is a substring of it);
   * `absent` files (e.g. a lock file or a staging directory) do not exist after the run.
 
-Usage: catalogue.py RECONPLAN [GROUP ...]   (no group: all; --list prints the cases)
+Usage: catalogue.py RECONPLAN [GROUP ...]   (no group: all; --list prints the cases, --groups the groups)
 Cases of a group run in parallel; each gets its own scratch directory.
 """
 import concurrent.futures
@@ -376,6 +376,31 @@ case("raster", "missing", ["proxy", "--input", "{d}/none.tif", "-o", "{d}/out"],
 case("raster", "is_directory", ["proxy", "--input", "{d}/adir.tif", "-o", "{d}/out"], 2, "adir.tif",
      mkdirs=("adir.tif",))
 
+# --- geofences (GeoJSON): `reconplan plan` with a height_map airspace reads airspace.geofence_file --
+def geofence(name, content, expect, rc=2):
+    case("geofence", name, ["plan", "--set", "airspace.model=height_map", "--set", "airspace.geofence_file={d}/fence.geojson",
+                            "--set", "optimizer=none", "--set", "tour=none", "-o", "{d}/out"], rc, expect,
+         {"fence.geojson": content})
+
+
+FC = '{"type": "FeatureCollection", "features": [%s]}'
+INC = '{"type": "Feature", "properties": {"kind": "include"}, "geometry": %s}'
+geofence("empty_file", "", "fence.geojson")
+geofence("not_json", "kind: include\n", "fence.geojson")
+geofence("top_level_array", "[]", "FeatureCollection")
+geofence("no_features", '{"type": "FeatureCollection"}', "FeatureCollection")
+geofence("feature_number", FC % "5", "feature 0")
+geofence("no_kind", FC % '{"type": "Feature", "properties": {}, "geometry": null}', "kind")
+geofence("geometry_string", FC % (INC % '"Polygon"'), "Polygon or MultiPolygon")
+geofence("no_coordinates", FC % (INC % '{"type": "Polygon"}'), "coordinates")
+geofence("coordinates_number", FC % (INC % '{"type": "Polygon", "coordinates": 5}'), "coordinates")
+geofence("ring_number", FC % (INC % '{"type": "Polygon", "coordinates": [5]}'), "ring")
+geofence("multipolygon_of_rings", FC % (INC % '{"type": "MultiPolygon", "coordinates": [[[0, 0], [1, 0], [0, 1]]]}'),
+         "[x, y] numbers")
+geofence("two_point_ring", FC % (INC % '{"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 0]]]}'), "three")
+geofence("text_coordinate", FC % (INC % '{"type": "Polygon", "coordinates": [[[0, 0], [1, "x"], [0, 1]]]}'),
+         "[x, y] numbers")
+
 # --- view files: `reconplan render --views FILE` reads them before anything else ---------------
 def views(name, filename, content, expect, rc=2):
     case("views", name, ["render", "--views", "{d}/" + filename, "-o", "{d}/out"], rc, expect, {filename: content})
@@ -524,6 +549,9 @@ def main():
         for c in CASES:
             print(c["name"])
         print(f"{len(CASES)} cases", file=sys.stderr)
+        return 0
+    if sys.argv[1] == "--groups":  # CMake makes one CTest test per group from this list
+        print(";".join(dict.fromkeys(c["group"] for c in CASES)))
         return 0
     reconplan, groups = os.path.abspath(sys.argv[1]), set(sys.argv[2:])
     selected = [c for c in CASES if not groups or c["group"] in groups]

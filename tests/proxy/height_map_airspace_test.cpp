@@ -157,6 +157,47 @@ TEST(Geofence, ReadsGeoJsonInTheInputCoordinates) {
                InputError);
 }
 
+// Each shape a GeoJSON editor or a typo can produce ends in an InputError that names the file
+// (before the fix, a Polygon without "coordinates" escaped as a json::out_of_range: "internal error").
+TEST(Geofence, MalformedShapesAreInputErrorsNamingTheFile) {
+  testing::ScratchDir dir;
+  const std::string inc = R"("properties": {"kind": "include"})";
+  const std::string ring = "[[0,0],[1,0],[0,1]]";
+  const std::vector<std::string> bad = {
+      "[]",
+      "5",
+      R"({"type": "FeatureCollection"})",
+      R"({"type": "FeatureCollection", "features": {}})",
+      R"({"type": 7, "features": []})",
+      R"({"type": "FeatureCollection", "features": [5]})",
+      R"({"type": "FeatureCollection", "features": [{"properties": {"kind": 1}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + "}]}",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": "Polygon"}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": ["Polygon"]}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon"}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon", "coordinates": 5}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon", "coordinates": []}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon", "coordinates": [5]}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon", "coordinates": [{"a": 1}]}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "MultiPolygon", "coordinates": [5]}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "MultiPolygon", "coordinates": [)" + ring + "]}}]}",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon", "coordinates": [[[0,0],[1,0]]]}}]})",
+      R"({"type": "FeatureCollection", "features": [{)" + inc + R"(, "geometry": {"type": "Polygon", "coordinates": [[[0,0],[1,"x"],[0,1]]]}}]})",
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const auto path = dir.write("bad" + std::to_string(i) + ".geojson", bad[i]);
+    try {
+      read_geofence(path, Georeference());
+      ADD_FAILURE() << "accepted: " << bad[i];
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+  const auto good = dir.write("good.geojson", R"({"type": "FeatureCollection", "features": [{)" + inc +
+                                                  R"(, "geometry": {"type": "MultiPolygon", "coordinates": [[)" + ring + "]]}}]}");
+  EXPECT_EQ(read_geofence(good, Georeference()).include.size(), 1u);
+}
+
 TEST(HeightMapAirspace, BoundaryMeshIsClosedAndAboveTheProxy) {
   const HeightMap surface = random_city(7);
   const HeightMapAirspace air(surface, options_for_test());

@@ -104,35 +104,50 @@ Geofence read_geofence(const std::filesystem::path& path, const Georeference& ge
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(name + ": invalid JSON: " + e.what());
   }
-  if (doc.value("type", std::string()) != "FeatureCollection" || !doc.contains("features") || !doc["features"].is_array())
-    throw InputError(name + ": a geofence file must be a GeoJSON FeatureCollection");
+  // Every access below is checked first (the const operator[] of nlohmann::json is undefined
+  // behaviour on a missing key), so each wrong shape gets an error naming the feature.
+  const auto features = doc.is_object() ? doc.find("features") : doc.end();
+  if (!doc.is_object() || doc.value("type", nlohmann::json()) != "FeatureCollection" || features == doc.end() ||
+      !features->is_array())
+    throw InputError(name + ": a geofence file must be a GeoJSON FeatureCollection with a \"features\" array");
   Geofence fence;
   std::size_t index = 0;
-  for (const auto& feature : doc["features"]) {
+  for (const auto& feature : *features) {
     const std::string where = name + ": feature " + std::to_string(index++);
-    std::string kind;
-    if (feature.contains("properties") && feature["properties"].is_object())
-      kind = feature["properties"].value("kind", std::string());
+    if (!feature.is_object()) throw InputError(where + ": expected a GeoJSON Feature (an object)");
+    const auto properties = feature.find("properties");
+    const nlohmann::json kind =
+        properties != feature.end() && properties->is_object() ? properties->value("kind", nlohmann::json()) : nullptr;
     if (kind != "include" && kind != "exclude")
       throw InputError(where + ": property \"kind\" must be \"include\" or \"exclude\"");
-    const auto& geometry = feature.value("geometry", nlohmann::json::object());
-    const std::string type = geometry.value("type", std::string());
-    std::vector<nlohmann::json> polygons;
-    if (type == "Polygon") polygons.push_back(geometry.at("coordinates"));
-    else if (type == "MultiPolygon") for (const auto& p : geometry.at("coordinates")) polygons.push_back(p);
-    else throw InputError(where + ": geometry must be a Polygon or MultiPolygon, got '" + type + "'");
-    for (const auto& polygon : polygons) {
-      for (std::size_t r = 0; r < polygon.size(); ++r) {
+    const bool include = kind == "include";
+    const auto geometry = feature.find("geometry");
+    const nlohmann::json type =
+        geometry != feature.end() && geometry->is_object() ? geometry->value("type", nlohmann::json()) : nullptr;
+    if (type != "Polygon" && type != "MultiPolygon")
+      throw InputError(where + ": geometry must be a Polygon or MultiPolygon, got " + type.dump());
+    const auto coordinates = geometry->find("coordinates");
+    if (coordinates == geometry->end() || !coordinates->is_array())
+      throw InputError(where + ": the " + type.get<std::string>() + " has no \"coordinates\" array");
+    std::vector<const nlohmann::json*> polygons;
+    if (type == "Polygon") polygons.push_back(&*coordinates);
+    else for (const auto& p : *coordinates) polygons.push_back(&p);
+    for (const nlohmann::json* polygon : polygons) {
+      if (!polygon->is_array() || polygon->empty())
+        throw InputError(where + ": a polygon must be a non-empty array of rings");
+      for (std::size_t r = 0; r < polygon->size(); ++r) {
+        const nlohmann::json& positions = (*polygon)[r];
+        if (!positions.is_array()) throw InputError(where + ": a ring must be an array of [x, y] positions");
         Geofence::Polygon ring;
-        for (const auto& c : polygon[r]) {
+        for (const auto& c : positions) {
           if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number())
             throw InputError(where + ": coordinates must be [x, y] numbers");
           ring.push_back(Vec2d(c[0].get<double>(), c[1].get<double>()) - georeference.origin.head<2>());
         }
         if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
         if (ring.size() < 3) throw InputError(where + ": a ring needs at least three distinct points");
-        if (r == 0) (kind == "include" ? fence.include : fence.exclude).push_back(std::move(ring));
-        else if (kind == "include") fence.exclude.push_back(std::move(ring));
+        if (r == 0) (include ? fence.include : fence.exclude).push_back(std::move(ring));
+        else if (include) fence.exclude.push_back(std::move(ring));
         // Holes of an exclusion polygon are ignored: staying out of them too is conservative.
       }
     }
