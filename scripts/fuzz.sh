@@ -16,7 +16,9 @@ cd "$(dirname "$0")/.."
 build_only=0
 if [ "${1:-}" = "--build-only" ]; then build_only=1; shift; seconds=0; else seconds="${1:-60}"; shift || true; fi
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(fuzz_mesh fuzz_point_cloud fuzz_views fuzz_config fuzz_cityjson)
+if [ ${#targets[@]} -eq 0 ]; then  # every target there is: tests/fuzz/fuzz_*.cpp
+  for f in tests/fuzz/fuzz_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
+fi
 CXX="${CXX_FUZZ:-clang++}"
 out=build-fuzz
 jobs="${FUZZ_BUILD_JOBS:-$(nproc)}"
@@ -24,13 +26,14 @@ launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 
 # The core modules that hold the readers and what they call (io/mesh_io and its formats, io/las_io and
-# view_io, config, proxy/cityjson_reader, scene/polygon_triangulation, ...).
-FUZZ_MODULES=(util config geometry camera scene io proxy)
+# view_io, config, proxy/cityjson_reader and dsm_io, scene/polygon_triangulation, mission/plan_files
+# and the trajectory and PROJ frames it reads, ...).
+FUZZ_MODULES=(util config geometry camera scene io proxy airspace tour trajectory mission)
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
        -Icore -I"$out/generated" -isystem /usr/include/eigen3 -isystem /usr/include/gdal
        -DBOOST_DLL_USE_STD_FS -DSPDLOG_COMPILED_LIB -DSPDLOG_FMT_EXTERNAL -DSPDLOG_SHARED_LIB -DFMT_SHARED)
 # --as-needed: a target records only the libraries its objects use (the bundle stays small).
-libs=(-Wl,--as-needed -lyaml-cpp -lspdlog -lfmt -lproj -lgdal -ltbb)
+libs=(-Wl,--as-needed -lyaml-cpp -lspdlog -lfmt -lproj -lgdal -lGeographicLib -ltbb)
 
 # The embedded default config and version.h (core/CMakeLists.txt generates the same at build time).
 mkdir -p "$out/generated/reconplan" "$out/obj"

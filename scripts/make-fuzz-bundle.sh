@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Packs the five reader fuzz targets (scripts/fuzz.sh, libFuzzer + ASan + UBSan, statically linked
+# Packs the reader fuzz targets (every tests/fuzz/fuzz_*.cpp) (scripts/fuzz.sh, libFuzzer + ASan + UBSan, statically linked
 # sanitizer runtimes) for a long run on another x86-64 Linux machine that has no compiler and no
 # libraries installed (docs/reliability.md, "Fuzzing for hours"):
 #
-#   DIR/bin/fuzz_{mesh,point_cloud,views,config,cityjson}
+#   DIR/bin/fuzz_*   (mesh, point_cloud, views, config, cityjson, geofence, plan_files, dsm)
 #   DIR/lib/         every shared library they need (ldd) except glibc's own
 #   DIR/corpus/<t>/  the seed corpora (tests/fuzz/make_seeds.py, plus build-fuzz/corpus where it grew)
 #   DIR/run-fuzz.sh  the runner: run-fuzz.sh SECONDS JOBS [TARGET...] (see its header)
@@ -18,7 +18,8 @@ cd "$(dirname "$0")/.."
 root=$PWD
 dest=${1:-dist/reconplan-fuzz}
 case "$dest" in /*) ;; *) dest=$root/$dest ;; esac
-targets=(fuzz_mesh fuzz_point_cloud fuzz_views fuzz_config fuzz_cityjson)
+targets=()
+for f in tests/fuzz/fuzz_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
 max_mb=60
 
 bash scripts/fuzz.sh --build-only "${targets[@]}"

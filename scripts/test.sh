@@ -20,7 +20,7 @@ cmake --preset asan-ubsan
 cmake --build build-asan -j"$(nproc)" --target test_io test_config
 ctest --preset asan-ubsan -R '^(io|config)\.' -j"$(nproc)" --timeout 600
 
-# The short fuzz stage (docs/reliability.md, "Fuzzing"): the five reader fuzzers (clang,
+# The short fuzz stage (docs/reliability.md, "Fuzzing"): every reader fuzzer, tests/fuzz/fuzz_*.cpp (clang,
 # ASan+UBSan) each run 20 s (side by side) from the seed corpus of the test data; a crash, sanitizer report, leak
 # or hang fails the run. Hours-long runs: scripts/make-fuzz-bundle.sh on a many-core machine.
 bash scripts/install-deps.sh --fuzz

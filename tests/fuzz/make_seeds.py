@@ -123,3 +123,72 @@ put("fuzz_cityjson", "sequence.city.jsonl",
     '[0,0,600],[1000,0,600],[1000,1000,600],[0,1000,600]]}\n'
     '{"type": "CityJSONFeature", "id": "t", "CityObjects": {"t": {"type": "SolitaryVegetationObject", "geometry": [' +
     instance % 0 + ']}}, "vertices": [[3000,4000,0]]}\n')
+
+# fuzz_geofence: the first byte picks the origin (0 local, 1 UTM 500000/5000000 subtracted)
+put("fuzz_geofence", "denhaag.geojson", b"\x00" + open(os.path.join(repo, "tests", "report", "denhaag_geofence.geojson"), "rb").read())
+put("fuzz_geofence", "utm_multipolygon.geojson", b"\x01" + (
+    '{"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"kind": "include"}, "geometry":'
+    ' {"type": "MultiPolygon", "coordinates": [[[[499900, 4999900], [500100, 4999900], [500100, 5000100],'
+    ' [499900, 5000100], [499900, 4999900]], [[499990, 4999990], [500010, 4999990], [500000, 5000010]]],'
+    ' [[[500200, 5000200], [500300, 5000200], [500250, 5000300]]]]}}, {"type": "Feature", "properties":'
+    ' {"kind": "exclude", "name": "no-fly"}, "geometry": {"type": "Polygon", "coordinates": [[[500000, 5000000],'
+    ' [500050, 5000000], [500050, 5000050], [500000, 5000050]]]}}]}').encode())
+
+# fuzz_plan_files: the first byte picks the file (0 trajectory.json, 1 georeference.json); the seeds
+# are a real plan's files (tests/fuzz/seeds/plan_files: `reconplan plan` on the default scene with a
+# geodetic origin, its trajectory samples cut to 12, and the georeferences of CityJSON plans in
+# RD New + NAP and UTM 31N).
+seeds = os.path.join(repo, "tests", "fuzz", "seeds", "plan_files")
+put("fuzz_plan_files", "trajectory.json", b"\x00" + open(os.path.join(seeds, "trajectory.json"), "rb").read())
+for path in sorted(glob.glob(os.path.join(seeds, "georeference_*.json"))):
+    put("fuzz_plan_files", os.path.basename(path), b"\x01" + open(path, "rb").read())
+
+
+def geotiff(order, width, height, epsg, vertical_epsg=0, nodata=b"-9999\0"):
+    """A north-up float32 GeoTIFF (one strip, 0.5 m pixels at UTM 500000/5000008), written from
+    the TIFF 6.0 and GeoTIFF 1.1 tables: the tags GDAL reads for the geotransform and the CRS."""
+    values = [2.0 + (i % width) * 0.25 + (10.0 if 2 <= i // width < 4 else 0.0) for i in range(width * height)]
+    values[-1] = -9999.0
+    pixels = struct.pack(order + "%df" % len(values), *values)
+    keys = [1, 1, 0, 3 + (1 if vertical_epsg else 0), 1024, 0, 1, 1, 1025, 0, 1, 1, 3072, 0, 1, epsg]
+    if vertical_epsg:
+        keys += [4096, 0, 1, vertical_epsg]
+    extra = [(33550, 12, struct.pack(order + "3d", 0.5, 0.5, 0.0)),
+             (33922, 12, struct.pack(order + "6d", 0, 0, 0, 500000.0, 5000008.0, 0.0)),
+             (34735, 3, struct.pack(order + "%dH" % len(keys), *keys)),
+             (42113, 2, nodata)]
+    sizes = {2: 1, 3: 2, 4: 4, 12: 8}
+    tags = [(256, 3, struct.pack(order + "H", width)), (257, 3, struct.pack(order + "H", height)),
+            (258, 3, struct.pack(order + "H", 32)), (259, 3, struct.pack(order + "H", 1)),
+            (262, 3, struct.pack(order + "H", 1)), (273, 4, None), (277, 3, struct.pack(order + "H", 1)),
+            (278, 3, struct.pack(order + "H", height)), (279, 4, struct.pack(order + "I", len(pixels))),
+            (284, 3, struct.pack(order + "H", 1)), (339, 3, struct.pack(order + "H", 3))] + extra
+    ifd_size = 2 + 12 * len(tags) + 4
+    data_at = 8 + ifd_size
+    blobs, entries = b"", []
+    for tag, kind, value in tags:
+        if value is None:  # StripOffsets: after the IFD and the out-of-line values
+            entries.append((tag, kind, 1, None))
+            continue
+        count = len(value) // sizes[kind]
+        if len(value) <= 4:
+            entries.append((tag, kind, count, value.ljust(4, b"\0")))
+        else:
+            entries.append((tag, kind, count, struct.pack(order + "I", data_at + len(blobs))))
+            blobs += value + (b"\0" if len(value) % 2 else b"")
+    strip_at = data_at + len(blobs)
+    ifd = struct.pack(order + "H", len(entries))
+    for tag, kind, count, value in entries:
+        ifd += struct.pack(order + "HHI", tag, kind, count) + (value if value is not None else struct.pack(order + "I", strip_at))
+    ifd += struct.pack(order + "I", 0)
+    magic = b"II*\0" if order == "<" else b"MM\0*"
+    return magic + struct.pack(order + "I", 8) + ifd + blobs + pixels
+
+
+# fuzz_dsm: the first byte picks the extension (0 .tif, 1 .asc, 2 .xyz)
+put("fuzz_dsm", "utm32n_le.tif", b"\x00" + geotiff("<", 6, 5, 32632))
+put("fuzz_dsm", "utm32n_egm96_be.tif", b"\x00" + geotiff(">", 5, 4, 32632, vertical_epsg=5773))
+put("fuzz_dsm", "grid.asc", b"\x01" + b"ncols 4\nnrows 3\nxllcorner 500000\nyllcorner 5000000\ncellsize 0.5\n"
+    b"NODATA_value -9999\n1 2 3 4\n5 6 -9999 8\n9 10 11 12\n")
+put("fuzz_dsm", "grid.xyz", b"\x02" + "".join(f"{500000 + 0.5 * c} {5000001 - 0.5 * r} {r + c}\n"
+                                                for r in range(3) for c in range(3)).encode())

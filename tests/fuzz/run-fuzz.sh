@@ -4,7 +4,7 @@
 #
 #   run-fuzz.sh SECONDS JOBS [TARGET...]      e.g. OUT=/results ./run-fuzz.sh 3600 16
 #
-# Runs each target (default: all five, one after the other) for SECONDS with libFuzzer's fork mode
+# Runs each target (default: every one in bin/, one after the other) for SECONDS with libFuzzer's fork mode
 # on JOBS processes (-fork=JOBS; crashes are recorded and fuzzing goes on: -ignore_crashes=1),
 # from the bundle's seed corpus. Writes into $OUT (default ./fuzz-out):
 #   $OUT/<target>/fuzz.log     libFuzzer's output
@@ -21,7 +21,7 @@ fi
 seconds=$1
 jobs=$2
 shift 2
-targets=${*:-fuzz_mesh fuzz_point_cloud fuzz_views fuzz_config fuzz_cityjson}
+targets=${*:-$(cd "$here/bin" && ls fuzz_* | tr '\n' ' ')}
 out=${OUT:-$PWD/fuzz-out}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)

@@ -99,6 +99,15 @@ TEST(DsmProxy, RejectsRastersWithoutGeoreference) {
   expect_input_error([&] { build_proxy(file_options(ProxySource::Dsm, dir.write("not.tif", "hello"))); }, "not.tif");
 }
 
+TEST(DsmProxy, RejectsRastersAboveThePixelLimitBeforeReadingThem) {
+  testing::ScratchDir dir;
+  write_test_geotiff(dir.file("dsm.tif"), true);
+  const DsmRaster whole = read_dsm(dir.file("dsm.tif"));
+  const std::int64_t pixels = static_cast<std::int64_t>(whole.width) * whole.height;
+  EXPECT_EQ(read_dsm(dir.file("dsm.tif"), pixels).values.size(), static_cast<std::size_t>(pixels));
+  expect_input_error([&] { read_dsm(dir.file("dsm.tif"), pixels - 1); }, "max_cells");
+}
+
 /// A nadir-like cloud: 0.1 m grid over 20 × 20 m, a 6 × 6 × 5 m box in the middle, one outlier.
 PointCloud box_cloud() {
   PointCloud c;
