@@ -476,6 +476,29 @@ trajectory("speed_string", T + ', "max_speed_mps": "fast"}', "trajectory.json")
 trajectory("no_views", T + "}", "views", views_csv=None)
 trajectory("flight_not_object", '{"format": "reconplan-trajectory", "version": 1, "home": [0,0,0], "flights": [7]}',
            "trajectory.json")
+# A whole one-flight trajectory inside its airspace box, and the same with one number a plan cannot
+# have written: a mission made from it would fly where nobody planned (a waypoint at x = 1e300 was
+# exported as latitude 0, longitude 98.54 with a NaN speed).
+FLIGHT = ('{"format": "reconplan-trajectory", "version": 1, "home": [0, 0, 5], "distance_m": 22, "duration_s": 30,'
+          ' "images": 2, "geofence_enu": {"min": [-50, -50, 2], "max": [50, 50, 120]}, "flights": [{"views": [0, 1],'
+          ' "distance_m": 22, "duration_s": 30, "images": 2, "waypoints": [%s], "samples": [%s]}]}')
+WAYPOINT = '{"kind": "%s", "position": %s, "yaw_deg": 0, "pitch_deg": -90, "view": %d}'
+
+
+def flight(home="[0, 0, 5]", view1="[1, 0, 10]", view_index=1, sample_distance=1):
+    waypoints = ", ".join([WAYPOINT % ("home", home, -1), WAYPOINT % ("view", "[0, 0, 10]", 0),
+                           WAYPOINT % ("view", view1, view_index), WAYPOINT % ("home", home, -1)])
+    samples = "[0, 0, 5, 0, -90, 0, -1], [0, 0, 10, 0, -90, %s, 0]" % sample_distance
+    return FLIGHT % (waypoints, samples)
+
+
+trajectory("one_flight_control", flight(), "", rc=0)
+trajectory("waypoint_far_outside_box", flight(view1="[1e300, 0, 10]"), "outside the plan's airspace box")
+trajectory("waypoint_above_box", flight(view1="[1, 0, 500]"), "waypoint 3 at (1, 0, 500)")
+trajectory("home_waypoint_outside_box", flight(home="[0, 80, 5]"), "waypoint 1 at (0, 80, 5)")
+trajectory("view_index_out_of_range", flight(view_index=5), "refers to view 5 of 2")
+trajectory("sample_negative_distance", flight(sample_distance=-3), "distance_m = -3")
+trajectory("view_outside_box", flight(), "view 1 at (1, 0, 300)", views_csv=H + "0,0,10,0,-90\n1,0,300,0,-90\n")
 case("trajectory", "plan_dir_is_file", ["export", "{d}/f"], 2, "f", {"f": "x"})
 case("trajectory", "trajectory_is_directory", ["export", "{d}/plan"], 2, "trajectory.json",
      {"plan/views.csv": GOOD_VIEWS}, mkdirs=("plan/trajectory.json",))

@@ -7,9 +7,9 @@
 
 #include <cpl_conv.h>
 
-#include "fuzz_input_file.h"
 #include "reconplan/proxy/dsm_io.h"
 #include "reconplan/util/error.h"
+#include "fuzz_input_file.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // No sidecar files: GDAL would otherwise look for (and write) .aux.xml and world files beside
@@ -27,7 +27,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // A smaller pixel limit than the default 2·10⁸ keeps each run fast; the limit's own check is
     // a unit test (DsmIo tests).
     reconplan::proxy::read_dsm(path, 4'000'000);
-  } catch (const reconplan::InputError&) {
-  }
+  } catch (const reconplan::InputError&) {}
   return 0;
 }

@@ -4,9 +4,9 @@
 // reader subtracts; the rest is the file.
 #include <cstdint>
 
-#include "fuzz_input_file.h"
 #include "reconplan/proxy/geofence.h"
 #include "reconplan/util/error.h"
+#include "fuzz_input_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
@@ -16,12 +16,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const reconplan::proxy::Geofence fence = reconplan::proxy::read_geofence(path, georeference);
     // The polygons as read must be safe to query (degenerate rings, huge coordinates).
-    for (const reconplan::Vec2d p : {reconplan::Vec2d(0, 0), reconplan::Vec2d(3.5, -7.25), reconplan::Vec2d(1e6, 1e6)}) {
+    for (const reconplan::Vec2d p :
+         {reconplan::Vec2d(0, 0), reconplan::Vec2d(3.5, -7.25), reconplan::Vec2d(1e6, 1e6)}) {
       (void)fence.allows(p);
       (void)fence.clearance(p);
       (void)fence.allows_segment(p, reconplan::Vec2d(1, 1));
     }
-  } catch (const reconplan::InputError&) {
-  }
+  } catch (const reconplan::InputError&) {}
   return 0;
 }

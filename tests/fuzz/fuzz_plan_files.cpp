@@ -53,7 +53,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     reconplan::PlanMissionOptions mission;
     reconplan::read_plan_files(dir, mission);
-  } catch (const reconplan::InputError&) {
-  }
+  } catch (const reconplan::InputError&) {}
   return 0;
 }

@@ -1,7 +1,10 @@
 #include "reconplan/mission/plan_files.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -95,6 +98,88 @@ void read_flight_timing(const nlohmann::json& trajectory_json, FlightOptions& fl
   flights.check();
 }
 
+std::string format_point(const Vec3d& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
+
+/// The numbers a mission is made of must be ones a plan can produce: finite, and every position
+/// inside the plan's own airspace box (geofence_enu, with a millimetre for rounding) or, for a plan
+/// that recorded none, within 10,000 km of the local origin. Anything else means the file was
+/// edited or corrupted, and a mission made from it would fly where nobody planned (a waypoint at
+/// x = 1e300 became latitude 0, longitude 98.54 and a NaN speed in the Litchi mission).
+class PlanGeometryCheck {
+ public:
+  PlanGeometryCheck(const std::optional<Box3d>& box, std::string file) : box_(box), file_(std::move(file)) {}
+
+  void position(const Vec3d& p, const std::string& what) const {
+    if (!p.allFinite()) fail(what + " is not a finite position");
+    constexpr double kRoundingM = 1e-3;  // the box is written from floats, the positions from doubles
+    if (box_ && ((p - box_->min()).minCoeff() < -kRoundingM || (box_->max() - p).minCoeff() < -kRoundingM)) {
+      fail(what + " at " + format_point(p) + " lies outside the plan's airspace box geofence_enu " +
+           format_point(box_->min()) + " - " + format_point(box_->max()));
+    }
+    if (!box_ && p.cwiseAbs().maxCoeff() > 1e7)
+      fail(what + " at " + format_point(p) + " is not a local position (over 10,000 km from the origin)");
+  }
+
+  void pose(const Vec3d& p, double yaw_deg, double pitch_deg, const std::string& what) const {
+    position(p, what);
+    value(yaw_deg, what + " yaw_deg");
+    value(pitch_deg, what + " pitch_deg");
+  }
+
+  void value(double v, const std::string& what, bool non_negative = false) const {
+    if (!std::isfinite(v) || (non_negative && v < 0))
+      fail(what + " = " + fmt::format("{}", v) + " is not a finite" + (non_negative ? " non-negative" : "") +
+           " number");
+  }
+
+  void view_index(std::int64_t view, std::size_t views, bool required, const std::string& what) const {
+    if ((required || view != -1) && (view < 0 || static_cast<std::uint64_t>(view) >= views))
+      fail(what + " refers to view " + std::to_string(view) + " of " + std::to_string(views));
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError("export: " + file_ + ": " + message +
+                     "; the file was edited or is corrupt: re-run `reconplan plan`");
+  }
+
+  std::optional<Box3d> box_;
+  std::string file_;
+};
+
+void check_plan_geometry(const PlanFiles& plan, const fs::path& trajectory_path) {
+  const PlanGeometryCheck check(plan.geofence, trajectory_path.string());
+  const Trajectory& t = plan.trajectory;
+  check.position(t.home, "home");
+  check.value(t.home_ground_z, "home_ground_z");
+  check.value(t.distance_m, "distance_m", true);
+  check.value(t.duration_s, "duration_s", true);
+  for (std::size_t f = 0; f < t.flights.size(); ++f) {
+    const Flight& flight = t.flights[f];
+    const std::string where = "flight " + std::to_string(f + 1);
+    check.value(flight.distance_m, where + " distance_m", true);
+    check.value(flight.duration_s, where + " duration_s", true);
+    for (std::size_t i = 0; i < flight.waypoints.size(); ++i) {
+      const Waypoint& w = flight.waypoints[i];
+      const std::string what = where + ", waypoint " + std::to_string(i + 1);
+      check.pose(w.position, w.yaw_deg, w.pitch_deg, what);
+      check.value(w.hold_s, what + " hold_s", true);
+      check.value(w.turn_s, what + " turn_s", true);
+      check.view_index(w.view, plan.views.size(), w.kind == WaypointKind::View, what);
+    }
+    for (std::size_t i = 0; i < flight.samples.size(); ++i) {
+      const PathSample& sample = flight.samples[i];
+      const std::string what = where + ", sample " + std::to_string(i + 1);
+      check.pose(sample.position, sample.yaw_deg, sample.pitch_deg, what);
+      check.value(sample.distance_m, what + " distance_m", true);
+      check.view_index(sample.view, plan.views.size(), false, what);
+    }
+  }
+  const PlanGeometryCheck views_check(plan.geofence, plan.views_path.string());
+  for (std::size_t v = 0; v < plan.views.size(); ++v)
+    views_check.position(plan.views[v].position, "view " + std::to_string(v));
+}
+
 }  // namespace
 
 PlanFiles read_plan_files(const fs::path& plan_dir, PlanMissionOptions& mission) {
@@ -107,7 +192,8 @@ PlanFiles read_plan_files(const fs::path& plan_dir, PlanMissionOptions& mission)
   plan.trajectory = trajectory_from_json(trajectory_json);
   plan.views_path = plan_dir / "views.json";
   if (!fs::exists(plan.views_path)) plan.views_path = plan_dir / "views.csv";
-  if (!fs::exists(plan.views_path)) throw InputError("export: " + plan_dir.string() + " has no views.json or views.csv");
+  if (!fs::exists(plan.views_path))
+    throw InputError("export: " + plan_dir.string() + " has no views.json or views.csv");
   plan.views = read_views(plan.views_path);
   for (const Flight& f : plan.trajectory.flights) {
     for (auto v : f.views) {
@@ -133,6 +219,7 @@ PlanFiles read_plan_files(const fs::path& plan_dir, PlanMissionOptions& mission)
     throw InputError("export: " + trajectory_path.string() + ": unexpected content (" + e.what() +
                      "); re-run `reconplan plan` to write a fresh trajectory.json");
   }
+  check_plan_geometry(plan, trajectory_path);
   return plan;
 }
 

@@ -21,11 +21,11 @@ namespace reconplan {
 struct PlanFiles {
   Trajectory trajectory;
   std::vector<ViewPose> views;
-  std::filesystem::path views_path;         ///< views.json or views.csv
-  std::optional<Box3d> geofence;            ///< the plan's geofence box (trajectory.json geofence_enu)
-  Camera camera;                            ///< trajectory.json camera, else the default camera
-  std::unique_ptr<GeodeticFrame> frame;     ///< where the plan is on Earth; null if unknown
-  std::vector<std::string> warnings;        ///< for the missions' summary
+  std::filesystem::path views_path;      ///< views.json or views.csv
+  std::optional<Box3d> geofence;         ///< the plan's geofence box (trajectory.json geofence_enu)
+  Camera camera;                         ///< trajectory.json camera, else the default camera
+  std::unique_ptr<GeodeticFrame> frame;  ///< where the plan is on Earth; null if unknown
+  std::vector<std::string> warnings;     ///< for the missions' summary
 };
 
 /// Reads the plan in `plan_dir`. `mission` supplies what the plan does not store (formats, a
