@@ -493,15 +493,40 @@ def flight(home="[0, 0, 5]", view1="[1, 0, 10]", view_index=1, sample_distance=1
 
 
 trajectory("one_flight_control", flight(), "", rc=0)
-trajectory("waypoint_far_outside_box", flight(view1="[1e300, 0, 10]"), "outside the plan's airspace box")
+trajectory("waypoint_far_outside_box", flight(view1="[3e6, 0, 10]"), "outside the plan's airspace box")
+trajectory("waypoint_at_1e300", flight(view1="[1e300, 0, 10]"), "beyond +-1e8 m")
 trajectory("waypoint_above_box", flight(view1="[1, 0, 500]"), "waypoint 3 at (1, 0, 500)")
 trajectory("home_waypoint_outside_box", flight(home="[0, 80, 5]"), "waypoint 1 at (0, 80, 5)")
 trajectory("view_index_out_of_range", flight(view_index=5), "refers to view 5 of 2")
 trajectory("sample_negative_distance", flight(sample_distance=-3), "distance_m = -3")
 trajectory("view_outside_box", flight(), "view 1 at (1, 0, 300)", views_csv=H + "0,0,10,0,-90\n1,0,300,0,-90\n")
+# georeference.json beside a valid trajectory: values whose checks name config keys (found by
+# fuzz_plan_files: a ConfigError about mission.vertical_datum escaped for a datum read from the file).
+GEOREF = ('{"format": "reconplan-georeference", "version": 1, "kind": "tangent_plane", '
+          '"geodetic_origin": {"lat": %s, "lon": 8.54, "h": 410}, "vertical_datum_option": "%s"}')
+for name, lat, datum, expect in [("georeference_control", "47.37", "auto", ""),
+                                 ("georeference_bad_datum", "47.37", "uto", "georeference.json: a value"),
+                                 ("georeference_lat_95", "95", "auto", "georeference.json: a value"),
+                                 ("georeference_lat_text", '"north"', "auto", "georeference.json: missing or malformed")]:
+    case("trajectory", name, ["export", "{d}/plan", "-o", "{d}/export"], 0 if name.endswith("control") else 2, expect,
+         {"plan/trajectory.json": flight(), "plan/views.csv": GOOD_VIEWS, "plan/georeference.json": GEOREF % (lat, datum)})
 case("trajectory", "plan_dir_is_file", ["export", "{d}/f"], 2, "f", {"f": "x"})
 case("trajectory", "trajectory_is_directory", ["export", "{d}/plan"], 2, "trajectory.json",
      {"plan/views.csv": GOOD_VIEWS}, mkdirs=("plan/trajectory.json",))
+
+# --- plan directories read by `reconplan report` ------------------------------------------------
+def report(name, summary, expect, rc=2):
+    case("report", name, ["report", "{d}/plan"], rc, expect, {"plan/summary.json": summary})
+
+
+report("summary_array", "[1]", "expected a JSON object")
+report("summary_not_json", "{", "summary.json")
+report("engine_number_control", '{"results": {"engine": 5}}', "", rc=0)  # a figure it only displays: default
+report("georeference_number", '{"results": {"proxy": {"georeference": 5}}}', "summary.json")
+report("georeference_epsg_text", '{"results": {"proxy": {"georeference": {"known": true, "epsg": "x"}}}}',
+       "summary.json")
+report("origin_lat_text", '{"config": {"mission": {"geodetic_origin": {"lat": "north"}}}}', "summary.json")
+case("report", "no_summary", ["report", "{d}/plan"], 2, "summary.json", {"plan/views.csv": GOOD_VIEWS})
 
 # --- plugins ------------------------------------------------------------------------------------
 def plugin_paths(name, files, entry, expect, rc=2, mkdirs=()):

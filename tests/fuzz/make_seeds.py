@@ -192,3 +192,9 @@ put("fuzz_dsm", "grid.asc", b"\x01" + b"ncols 4\nnrows 3\nxllcorner 500000\nyllc
     b"NODATA_value -9999\n1 2 3 4\n5 6 -9999 8\n9 10 11 12\n")
 put("fuzz_dsm", "grid.xyz", b"\x02" + "".join(f"{500000 + 0.5 * c} {5000001 - 0.5 * r} {r + c}\n"
                                                 for r in range(3) for c in range(3)).encode())
+
+# fuzz_report: the first byte picks the file (0 summary.json, 1 trajectory.json); the summaries are
+# those of the plans above (tests/fuzz/seeds/report: a geodetic origin, a CityJSON in RD New + NAP).
+for path in sorted(glob.glob(os.path.join(repo, "tests", "fuzz", "seeds", "report", "summary_*.json"))):
+    put("fuzz_report", os.path.basename(path), b"\x00" + open(path, "rb").read())
+put("fuzz_report", "trajectory.json", b"\x01" + open(os.path.join(seeds, "trajectory.json"), "rb").read())

@@ -167,7 +167,7 @@ std::unique_ptr<GeodeticFrame> make_tangent_plane_frame(const GeodeticOrigin& or
   return std::make_unique<TangentPlaneFrame>(origin, vertical_datum);
 }
 
-std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& j) {
+std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& j, const std::string& source) {
   try {
     const std::string kind = j.at("kind").get<std::string>();
     const std::string datum = j.value("vertical_datum_option", std::string("auto"));
@@ -184,9 +184,13 @@ std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& j) {
       g.origin = Vec3d(o.at(0).get<double>(), o.at(1).get<double>(), o.at(2).get<double>());
       return make_crs_frame(g, datum);
     }
-    throw InputError("georeference.json: unknown kind '" + kind + "' (tangent_plane or crs)");
+    throw InputError(source + ": unknown kind '" + kind + "' (tangent_plane or crs)");
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(std::string("georeference.json: missing or malformed field: ") + e.what());
+    throw InputError(source + ": missing or malformed field: " + e.what());
+  } catch (const ConfigError& e) {
+    // The origin's and the datum's checks speak of the config keys that normally carry them
+    // (mission.geodetic_origin, mission.vertical_datum); here the value came from the file.
+    throw InputError(source + ": a value the plan cannot have written: " + e.what());
   }
 }
 

@@ -111,6 +111,9 @@ std::unique_ptr<GeodeticFrame> make_tangent_plane_frame(const GeodeticOrigin& or
 std::unique_ptr<GeodeticFrame> make_crs_frame(const proxy::Georeference& georeference, const std::string& vertical_datum);
 
 /// Rebuilds a frame from its to_json() (georeference.json of a plan, for `reconplan export`).
-std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& georeference);
+/// Throws InputError naming `source` (the file it came from) on a missing or malformed field or a
+/// value out of range.
+std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& georeference,
+                                               const std::string& source = "georeference.json");
 
 }  // namespace reconplan

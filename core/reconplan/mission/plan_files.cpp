@@ -61,15 +61,18 @@ std::unique_ptr<GeodeticFrame> frame_of(const fs::path& plan_dir, const nlohmann
                                         const fs::path& trajectory_path, MissionOptions& mission,
                                         std::vector<std::string>& warnings) {
   nlohmann::json georeference;
+  std::string source;
   if (fs::exists(plan_dir / "georeference.json")) {
+    source = "export: " + (plan_dir / "georeference.json").string();
     georeference = read_json_file(plan_dir / "georeference.json");
   } else if (trajectory_json.contains("georeference") && trajectory_json.at("georeference").is_object()) {
+    source = "export: " + trajectory_path.string() + ": georeference";
     georeference = trajectory_json.at("georeference");
   }
   if (georeference.is_object()) {
     // A datum given now wins (e.g. after the warning that heights were taken as EGM96).
     if (mission.vertical_datum != "auto") georeference["vertical_datum_option"] = mission.vertical_datum;
-    auto frame = frame_from_json(georeference);
+    auto frame = frame_from_json(georeference, source);
     spdlog::info("export: the plan's georeference ({})", georeference.value("kind", std::string()));
     return frame;
   }
@@ -101,8 +104,8 @@ void read_flight_timing(const nlohmann::json& trajectory_json, FlightOptions& fl
 std::string format_point(const Vec3d& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
 
 /// The numbers a mission is made of must be ones a plan can produce: finite, and every position
-/// inside the plan's own airspace box (geofence_enu, with a millimetre for rounding) or, for a plan
-/// that recorded none, within 10,000 km of the local origin. Anything else means the file was
+/// inside the plan's own airspace box (geofence_enu, with a millimetre for rounding; positions
+/// beyond 1e8 m are refused by trajectory_from_json already). Anything else means the file was
 /// edited or corrupted, and a mission made from it would fly where nobody planned (a waypoint at
 /// x = 1e300 became latitude 0, longitude 98.54 and a NaN speed in the Litchi mission).
 class PlanGeometryCheck {
@@ -116,8 +119,6 @@ class PlanGeometryCheck {
       fail(what + " at " + format_point(p) + " lies outside the plan's airspace box geofence_enu " +
            format_point(box_->min()) + " - " + format_point(box_->max()));
     }
-    if (!box_ && p.cwiseAbs().maxCoeff() > 1e7)
-      fail(what + " at " + format_point(p) + " is not a local position (over 10,000 km from the origin)");
   }
 
   void pose(const Vec3d& p, double yaw_deg, double pitch_deg, const std::string& what) const {

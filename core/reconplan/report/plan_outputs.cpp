@@ -1,5 +1,6 @@
 #include "reconplan/report/plan_outputs.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +34,14 @@ Camera camera_of(const ConfigNode& root) {
   return camera_from_parameters(bind_parameters(camera_schema(), section ? *section : kNull, "camera"));
 }
 
+/// A number the report only displays (d_max, the angle limit): the default when the summary has
+/// none or something else there (an edited or foreign file), never an exception.
+double number_or(const nlohmann::json& object, const char* key, double fallback) {
+  if (!object.is_object()) return fallback;
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number() && std::isfinite(it->get<double>()) ? it->get<double>() : fallback;
+}
+
 }  // namespace
 
 PlanOutputs read_plan_outputs(const std::filesystem::path& dir) {
@@ -43,6 +52,9 @@ PlanOutputs read_plan_outputs(const std::filesystem::path& dir) {
                      "run `reconplan plan -o " + dir.string() + "` first");
   }
   o.summary = read_json(dir / "summary.json");
+  if (!o.summary.is_object()) {
+    throw InputError("'" + (dir / "summary.json").string() + "': expected a JSON object (a reconplan summary)");
+  }
   if (std::filesystem::is_regular_file(dir / "config.yaml")) {
     o.config_yaml = read_text(dir / "config.yaml");
     o.camera = camera_of(parse_yaml_file(dir / "config.yaml"));
@@ -50,11 +62,9 @@ PlanOutputs read_plan_outputs(const std::filesystem::path& dir) {
   // `reconplan plan` records the engine under results, `reconplan evaluate` at the top level.
   const nlohmann::json engine = o.summary.value(
       "/results/engine"_json_pointer, o.summary.value("/engine"_json_pointer, nlohmann::json::object()));
-  o.max_view_distance_m = engine.value("max_distance_m", 0.0);
+  o.max_view_distance_m = number_or(engine, "max_distance_m", 0.0);
   const nlohmann::json engine_config = o.summary.value("/config/engine"_json_pointer, nlohmann::json::object());
-  if (engine_config.contains("max_observation_angle_deg") && engine_config["max_observation_angle_deg"].is_number()) {
-    o.max_observation_angle_deg = engine_config["max_observation_angle_deg"].get<double>();
-  }
+  o.max_observation_angle_deg = number_or(engine_config, "max_observation_angle_deg", o.max_observation_angle_deg);
 
   if (std::filesystem::is_regular_file(dir / "views.json")) o.views = read_views(dir / "views.json");
   else if (std::filesystem::is_regular_file(dir / "views.csv")) o.views = read_views(dir / "views.csv");  // evaluate

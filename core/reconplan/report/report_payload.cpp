@@ -9,6 +9,7 @@
 #include "reconplan/report/display_decimation.h"
 #include "reconplan/report/geo_frame.h"
 #include "reconplan/report/map_layer.h"
+#include "reconplan/util/error.h"
 #include "reconplan/version.h"
 
 namespace reconplan::report {
@@ -117,7 +118,9 @@ void add_views_and_flights(const PlanOutputs& o, const ReportOptions& options, c
   poses.reserve(o.views.size() * 5);
   for (const ViewPose& v : o.views) {
     push_relative(poses, v.position, origin);
-    poses.push_back(static_cast<float>(v.yaw_deg));
+    // Any finite yaw is a valid heading (a view file may say 7200°): folded into (-180, 180] so
+    // that the float keeps it (a double beyond the float range would be undefined behaviour).
+    poses.push_back(static_cast<float>(std::remainder(v.yaw_deg, 360.0)));
     poses.push_back(static_cast<float>(v.pitch_deg));
   }
   std::vector<std::uint16_t> view_flight(o.views.size(), kNoFlight);
@@ -196,11 +199,18 @@ ReportPayload build_report_payload(const PlanOutputs& o, const ReportOptions& op
   nlohmann::json plots = nlohmann::json::array();
   for (const SvgPlot& plot : o.plots) plots.push_back({{"file", plot.file}, {"svg", plot.svg}});
   p.meta["plots"] = std::move(plots);
-  p.meta["geofence"] = geofence_json(o.summary, o.dir);
-  if (const auto frame = geo_frame_of_summary(o.summary)) {
-    const double margin = 0.1 * std::max(1.0, (bounds.max() - bounds.min()).head<2>().maxCoeff());
-    p.meta["map"] = map_layer_json(*frame, bounds.min().head<2>() - Vec2d::Constant(margin),
-                                   bounds.max().head<2>() + Vec2d::Constant(margin), bounds.min().z(), options.map);
+  // The geofence and the map come from summary.json's config and georeference: a value of an
+  // unexpected type there (an edited or foreign file) is an input error naming it.
+  try {
+    p.meta["geofence"] = geofence_json(o.summary, o.dir);
+    if (const auto frame = geo_frame_of_summary(o.summary)) {
+      const double margin = 0.1 * std::max(1.0, (bounds.max() - bounds.min()).head<2>().maxCoeff());
+      p.meta["map"] = map_layer_json(*frame, bounds.min().head<2>() - Vec2d::Constant(margin),
+                                     bounds.max().head<2>() + Vec2d::Constant(margin), bounds.min().z(), options.map);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("'" + (o.dir / "summary.json").string() + "': unexpected content (" + e.what() +
+                     "); re-run `reconplan plan` to write a fresh one");
   }
   p.meta["buffers"] = nlohmann::json::array();
   for (const TypedBuffer& b : p.buffers) p.meta["buffers"].push_back({{"name", b.name}, {"type", b.type}});

@@ -30,9 +30,19 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key, const std
   return j.at(key);
 }
 
+/// A position of the plan: [x, y, z] in local metres. As in the other readers (view_io.cpp,
+/// mesh_format_support.cpp), nothing beyond 1e8 m is a place on Earth in any frame, and such values
+/// overflow the single-precision buffers of the report and the mission writers' arithmetic.
+Vec3d position_from(const Vec3d& p, const std::string& where) {
+  constexpr double kMaxCoordinateM = 1e8;
+  if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinateM))
+    throw InputError("trajectory.json: " + where + ": a coordinate is beyond +-1e8 m (the file is corrupt)");
+  return p;
+}
+
 Vec3d vec_from(const nlohmann::json& j, const std::string& where) {
   if (!j.is_array() || j.size() != 3) throw InputError("trajectory.json: " + where + ": expected [x, y, z]");
-  return Vec3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+  return position_from(Vec3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()), where);
 }
 
 }  // namespace
@@ -121,7 +131,8 @@ Trajectory trajectory_from_json(const nlohmann::json& j) {
       for (const auto& row : member(jf, "samples", where)) {
         if (!row.is_array() || row.size() != 7) throw InputError("trajectory.json: " + where + ": a sample row needs 7 numbers");
         PathSample s;
-        s.position = Vec3d(row[0].get<double>(), row[1].get<double>(), row[2].get<double>());
+        s.position = position_from(Vec3d(row[0].get<double>(), row[1].get<double>(), row[2].get<double>()),
+                                   where + " sample");
         s.yaw_deg = row[3].get<double>();
         s.pitch_deg = row[4].get<double>();
         s.distance_m = row[5].get<double>();
