@@ -26,9 +26,10 @@ launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 
 # The core modules that hold the readers and what they call (io/mesh_io and its formats, io/las_io and
-# view_io, config, proxy/cityjson_reader and dsm_io, scene/polygon_triangulation, mission/plan_files
-# and the trajectory and PROJ frames it reads, ...).
-FUZZ_MODULES=(util config geometry camera scene io proxy airspace tour trajectory mission planning pipeline report)
+# view_io, config, proxy/cityjson_reader, dsm_io and area_of_interest, scene/polygon_triangulation,
+# mission/plan_files and the trajectory and PROJ frames it reads, report/plan_outputs and the page's
+# data, benchmark/colmap_model, ...).
+FUZZ_MODULES=(util config geometry camera scene io proxy airspace tour trajectory mission planning pipeline report benchmark)
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
        -Icore -I"$out/generated" -isystem /usr/include/eigen3 -isystem /usr/include/gdal
        -DBOOST_DLL_USE_STD_FS -DSPDLOG_COMPILED_LIB -DSPDLOG_FMT_EXTERNAL -DSPDLOG_SHARED_LIB -DFMT_SHARED)

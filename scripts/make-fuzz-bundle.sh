@@ -3,7 +3,8 @@
 # sanitizer runtimes) for a long run on another x86-64 Linux machine that has no compiler and no
 # libraries installed (docs/reliability.md, "Fuzzing for hours"):
 #
-#   DIR/bin/fuzz_*   (mesh, point_cloud, views, config, cityjson, geofence, plan_files, dsm, report)
+#   DIR/bin/fuzz_*   (every reader: mesh, point_cloud, views, config, cityjson, geofence, plan_files, dsm,
+#                    report, area_of_interest, colmap_images)
 #   DIR/lib/         every shared library they need (ldd) except glibc's own
 #   DIR/corpus/<t>/  the seed corpora (tests/fuzz/make_seeds.py, plus build-fuzz/corpus where it grew)
 #   DIR/run-fuzz.sh  the runner: run-fuzz.sh SECONDS JOBS [TARGET...] (see its header)

@@ -7,7 +7,7 @@ if(NOT TARGET reconplan_benchmark)
 endif()
 find_package(ZLIB REQUIRED)
 reconplan_add_test(NAME benchmark
-  SOURCES alignment_test.cpp metrics_test.cpp renderer_test.cpp png_writer_test.cpp sweep_plan_test.cpp
+  SOURCES alignment_test.cpp colmap_model_test.cpp metrics_test.cpp renderer_test.cpp png_writer_test.cpp sweep_plan_test.cpp
   LIBS reconplan_benchmark)
 target_link_libraries(test_benchmark PRIVATE ZLIB::ZLIB)
 foreach(_plugin reconplan_backend_cpu reconplan_heuristic_smith2018)

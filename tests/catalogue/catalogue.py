@@ -401,6 +401,17 @@ geofence("two_point_ring", FC % (INC % '{"type": "Polygon", "coordinates": [[[0,
 geofence("text_coordinate", FC % (INC % '{"type": "Polygon", "coordinates": [[[0, 0], [1, "x"], [0, 1]]]}'),
          "[x, y] numbers")
 
+# The area of interest (proxy.area_of_interest) is GeoJSON too: the same `plan` reads it.
+def area_of_interest(name, content, expect, rc=2):
+    case("geofence", "aoi_" + name, ["plan", "--set", "proxy.area_of_interest={d}/aoi.geojson", "--set", "optimizer=none",
+                                     "--set", "tour=none", "-o", "{d}/out"], rc, expect, {"aoi.geojson": content})
+
+
+area_of_interest("number_overflow", '{"type": "Polygon", "coordinates": [[[0, 0], [1e400, 0], [0, 1]]]}', "aoi.geojson")
+area_of_interest("type_number", '{"type": 5}', "aoi.geojson")
+area_of_interest("deep_collections", '{"type": "GeometryCollection", "geometries": [' * 40 + "]}" * 40, "nested deeper")
+area_of_interest("no_polygon", '{"type": "FeatureCollection", "features": []}', "no Polygon")
+
 # --- view files: `reconplan render --views FILE` reads them before anything else ---------------
 def views(name, filename, content, expect, rc=2):
     case("views", name, ["render", "--views", "{d}/" + filename, "-o", "{d}/out"], rc, expect, {filename: content})

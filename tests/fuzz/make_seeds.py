@@ -198,3 +198,23 @@ put("fuzz_dsm", "grid.xyz", b"\x02" + "".join(f"{500000 + 0.5 * c} {5000001 - 0.
 for path in sorted(glob.glob(os.path.join(repo, "tests", "fuzz", "seeds", "report", "summary_*.json"))):
     put("fuzz_report", os.path.basename(path), b"\x00" + open(path, "rb").read())
 put("fuzz_report", "trajectory.json", b"\x01" + open(os.path.join(seeds, "trajectory.json"), "rb").read())
+
+# fuzz_area_of_interest: the first byte picks the georeference (0 local, 1 UTM 32N at 500000/5000000)
+put("fuzz_area_of_interest", "lonlat_square.geojson", b"\x01" + (
+    '{"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "Polygon",'
+    ' "coordinates": [[[8.9995, 45.0995], [9.0005, 45.0995], [9.0005, 45.1005], [8.9995, 45.1005], [8.9995, 45.0995]]]}}]}'
+).encode())
+put("fuzz_area_of_interest", "utm_multipolygon.geojson", b"\x01" + (
+    '{"type": "GeometryCollection", "geometries": [{"type": "MultiPolygon", "coordinates": [[[[500010, 5000010],'
+    ' [500030, 5000010], [500030, 5000030], [500010, 5000030]]], [[[500100, 5000100], [500150, 5000100],'
+    ' [500120, 5000160]]]]}]}').encode())
+put("fuzz_area_of_interest", "local.geojson", b"\x00" + b'{"type": "Polygon", "coordinates": [[[-50, -50], [50, -50], [50, 50], [-50, 50]]]}')
+
+# fuzz_colmap_images: an images.txt as COLMAP writes it (IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME,
+# then the image's 2D points), three rendered views
+put("fuzz_colmap_images", "images.txt",
+    "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
+    "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: 3, mean observations per image: 0\n"
+    "1 1 0 0 0 -20 20 25 1 view_00000.png\n\n"
+    "2 0.7071067811865476 0 0 0.7071067811865476 0 0 30 1 view_00001.png\n1024.5 768.25 -1 10 20 3\n"
+    "3 0 1 0 0 5 -5 40 1 view_00002.png\n\n")

@@ -217,5 +217,33 @@ TEST(Terrain, AreaOfInterestInLongitudeLatitude) {
   EXPECT_THROW(read_area_of_interest(dir.write("aoi2.geojson", square), geo), InputError);
 }
 
+// Each wrong shape is an InputError naming the file: before, a number like 1e400 (json
+// out_of_range, not a parse_error) and a "type" that is not a string escaped as internal errors,
+// and nested collections recursed without bound.
+TEST(Terrain, MalformedAreasOfInterestAreInputErrorsNamingTheFile) {
+  testing::ScratchDir dir;
+  std::string deep = R"({"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1]]]})";
+  for (int i = 0; i < 200; ++i) deep = R"({"type": "GeometryCollection", "geometries": [)" + deep + "]}";
+  const std::vector<std::string> bad = {
+      R"({"type": "Polygon", "coordinates": [[[0, 0], [1e400, 0], [0, 1]]]})",
+      R"({"type": 5, "coordinates": []})",
+      R"({"type": "Feature", "geometry": {"type": ["Polygon"]}})",
+      R"({"type": "Polygon", "coordinates": [5]})",
+      R"({"type": "Polygon", "coordinates": []})",
+      R"({"type": "Polygon", "coordinates": [[[0, 0], [1, 0]]]})",
+      R"({"type": "FeatureCollection", "features": []})",
+      deep,
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const auto path = dir.write("bad" + std::to_string(i) + ".geojson", bad[i]);
+    try {
+      read_area_of_interest(path, Georeference());
+      ADD_FAILURE() << "accepted: " << bad[i].substr(0, 80);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace reconplan::proxy

@@ -1,5 +1,7 @@
 #include "reconplan/benchmark/colmap_model.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numeric>
@@ -68,9 +70,18 @@ std::vector<ColmapImageCenter> read_colmap_image_centers(const std::filesystem::
                        ": expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME");
     }
     const Eigen::Quaterniond q(qw, qx, qy, qz);
-    if (!(q.norm() > 0.5)) throw InputError(images_txt.string() + ":" + std::to_string(number) + ": invalid rotation");
+    // COLMAP writes unit quaternions; anything that cannot be normalized (zero, or so large that
+    // its norm overflows) is no rotation.
+    if (!(q.norm() > 0.5 && std::isfinite(q.norm())))
+      throw InputError(images_txt.string() + ":" + std::to_string(number) + ": invalid rotation");
     const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
-    out.push_back({name, -(r.transpose() * Vec3d(tx, ty, tz))});
+    const Vec3d center = -(r.transpose() * Vec3d(tx, ty, tz));
+    // As in the other readers: beyond 1e8 m is no camera of a survey, and an infinite centre would
+    // turn the alignment to the ground truth into NaNs that look like figures.
+    if (!(center.cwiseAbs().maxCoeff() <= 1e8))
+      throw InputError(images_txt.string() + ":" + std::to_string(number) +
+                       ": the camera centre is beyond +-1e8 m (a corrupt translation)");
+    out.push_back({name, center});
     expect_points = true;
   }
   return out;
@@ -81,7 +92,11 @@ long rendered_image_index(const std::string& name) {
   if (stem.rfind("view_", 0) != 0 || stem.size() == 5) return -1;
   const std::string digits = stem.substr(5);
   if (digits.find_first_not_of("0123456789") != std::string::npos) return -1;
-  return std::stol(digits);
+  // More digits than a long holds is no view of ours either (std::stol threw out_of_range here:
+  // an "internal error" for a reconstruction with such an image name, found by fuzz_colmap_images).
+  long index = -1;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  return error == std::errc() && end == digits.data() + digits.size() ? index : -1;
 }
 
 }  // namespace reconplan

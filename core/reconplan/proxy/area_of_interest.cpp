@@ -15,10 +15,17 @@ namespace {
 
 using nlohmann::json;
 
+/// Collections nest (a FeatureCollection may hold a GeometryCollection of Polygons); no real file
+/// nests deeper than this, and the bound keeps a crafted one from exhausting the stack.
+constexpr int kMaxGeoJsonDepth = 32;
+
 /// The outer rings of every polygon in a GeoJSON object, in file coordinates.
-void collect_rings(const json& node, std::vector<std::vector<Vec2d>>& rings, const std::string& where) {
+void collect_rings(const json& node, std::vector<std::vector<Vec2d>>& rings, const std::string& where, int depth = 0) {
   if (!node.is_object()) return;
-  const std::string type = node.value("type", std::string());
+  if (depth > kMaxGeoJsonDepth)
+    throw InputError(where + ": collections nested deeper than " + std::to_string(kMaxGeoJsonDepth) + " levels");
+  const auto type_member = node.find("type");
+  const std::string type = type_member != node.end() && type_member->is_string() ? type_member->get<std::string>() : "";
   auto ring_of = [&](const json& coordinates) {
     std::vector<Vec2d> ring;
     for (const json& c : coordinates) {
@@ -31,11 +38,11 @@ void collect_rings(const json& node, std::vector<std::vector<Vec2d>>& rings, con
     rings.push_back(std::move(ring));
   };
   if (type == "FeatureCollection") {
-    for (const json& f : node.value("features", json::array())) collect_rings(f, rings, where);
+    for (const json& f : node.value("features", json::array())) collect_rings(f, rings, where, depth + 1);
   } else if (type == "Feature") {
-    if (node.contains("geometry")) collect_rings(node["geometry"], rings, where);
+    if (node.contains("geometry")) collect_rings(node["geometry"], rings, where, depth + 1);
   } else if (type == "GeometryCollection") {
-    for (const json& g : node.value("geometries", json::array())) collect_rings(g, rings, where);
+    for (const json& g : node.value("geometries", json::array())) collect_rings(g, rings, where, depth + 1);
   } else if (type == "Polygon") {
     const json& c = node.value("coordinates", json::array());
     if (!c.is_array() || c.empty()) throw InputError(where + ": a Polygon without coordinates");
@@ -107,11 +114,15 @@ AreaOfInterest read_area_of_interest(const std::filesystem::path& path, const Ge
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
     throw InputError(where + ": invalid JSON (" + e.what() + ")");
   }
   std::vector<std::vector<Vec2d>> rings;
-  collect_rings(doc, rings, where);
+  try {
+    collect_rings(doc, rings, where);
+  } catch (const json::exception& e) {  // a member of an unexpected type
+    throw InputError(where + ": not the GeoJSON of an area of interest (" + e.what() + ")");
+  }
   if (rings.empty()) throw InputError(where + ": no Polygon or MultiPolygon geometry; the area of interest needs one");
   bool lonlat = true;
   for (const auto& ring : rings)
