@@ -521,6 +521,11 @@ for name, lat, datum, expect in [("georeference_control", "47.37", "auto", ""),
                                  ("georeference_lat_text", '"north"', "auto", "georeference.json: missing or malformed")]:
     case("trajectory", name, ["export", "{d}/plan", "-o", "{d}/export"], 0 if name.endswith("control") else 2, expect,
          {"plan/trajectory.json": flight(), "plan/views.csv": GOOD_VIEWS, "plan/georeference.json": GEOREF % (lat, datum)})
+# Values whose checks name config keys (camera.*, flights.*, mission.geodetic_origin) but come from
+# the plan's file: input errors naming trajectory.json (found by fuzz_plan_files in CI's fuzz stage).
+trajectory("gimbal_range_empty", T + ', "details": {"gimbal": {"min_pitch_deg": -90, "max_pitch_deg": -90}}}',
+           "trajectory.json: a value the plan cannot have written")
+trajectory("old_origin_lat_95", T + ', "geodetic_origin": {"lat": 95, "lon": 8}}', "trajectory.json: a value")
 case("trajectory", "plan_dir_is_file", ["export", "{d}/f"], 2, "f", {"f": "x"})
 case("trajectory", "trajectory_is_directory", ["export", "{d}/plan"], 2, "trajectory.json",
      {"plan/views.csv": GOOD_VIEWS}, mkdirs=("plan/trajectory.json",))
@@ -537,6 +542,8 @@ report("georeference_number", '{"results": {"proxy": {"georeference": 5}}}', "su
 report("georeference_epsg_text", '{"results": {"proxy": {"georeference": {"known": true, "epsg": "x"}}}}',
        "summary.json")
 report("origin_lat_text", '{"config": {"mission": {"geodetic_origin": {"lat": "north"}}}}', "summary.json")
+report("origin_lat_95", '{"config": {"mission": {"geodetic_origin": {"lat": 95, "lon": 8}}}}',
+       "a value the plan cannot have written")
 case("report", "no_summary", ["report", "{d}/plan"], 2, "summary.json", {"plan/views.csv": GOOD_VIEWS})
 
 # --- plugins ------------------------------------------------------------------------------------

@@ -187,9 +187,12 @@ std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& j, const st
     throw InputError(source + ": unknown kind '" + kind + "' (tangent_plane or crs)");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source + ": missing or malformed field: " + e.what());
-  } catch (const ConfigError& e) {
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
     // The origin's and the datum's checks speak of the config keys that normally carry them
-    // (mission.geodetic_origin, mission.vertical_datum); here the value came from the file.
+    // (mission.geodetic_origin, mission.vertical_datum), and PROJ fails at an origin no plan has;
+    // here the values came from the file.
     throw InputError(source + ": a value the plan cannot have written: " + e.what());
   }
 }

@@ -219,6 +219,12 @@ PlanFiles read_plan_files(const fs::path& plan_dir, PlanMissionOptions& mission)
   } catch (const nlohmann::json::exception& e) {
     throw InputError("export: " + trajectory_path.string() + ": unexpected content (" + e.what() +
                      "); re-run `reconplan plan` to write a fresh trajectory.json");
+  } catch (const ConfigError& e) {
+    // The checks of the camera, gimbal and vehicle (and of an older plan's geodetic origin) name
+    // the config keys that normally carry those values; here they came from the plan's file
+    // (found by fuzz_plan_files: a gimbal range min = max in details.gimbal).
+    throw InputError("export: " + trajectory_path.string() + ": a value the plan cannot have written: " + e.what() +
+                     "; re-run `reconplan plan` to write a fresh trajectory.json");
   }
   check_plan_geometry(plan, trajectory_path);
   return plan;

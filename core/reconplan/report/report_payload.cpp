@@ -211,6 +211,9 @@ ReportPayload build_report_payload(const PlanOutputs& o, const ReportOptions& op
   } catch (const nlohmann::json::exception& e) {
     throw InputError("'" + (o.dir / "summary.json").string() + "': unexpected content (" + e.what() +
                      "); re-run `reconplan plan` to write a fresh one");
+  } catch (const ConfigError& e) {  // e.g. a geodetic origin out of range: its check names the config key
+    throw InputError("'" + (o.dir / "summary.json").string() + "': a value the plan cannot have written (" +
+                     e.what() + "); re-run `reconplan plan` to write a fresh one");
   }
   p.meta["buffers"] = nlohmann::json::array();
   for (const TypedBuffer& b : p.buffers) p.meta["buffers"].push_back({{"name", b.name}, {"type", b.type}});
