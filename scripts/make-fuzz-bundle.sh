@@ -11,7 +11,11 @@
 #   DIR.tar.xz
 #
 # Only glibc stays with the target system (the loader is part of it); the binaries need the glibc
-# version printed at the end or newer. The tree must stay small enough to copy (<= 60 MB).
+# version printed at the end or newer. The packed bundle must stay small enough to copy (<= 60 MB;
+# a device call carries at most 64 MiB): the targets lose their DWARF line tables (strip
+# --strip-debug keeps the symbol table, so sanitizer and libFuzzer stack traces still name the
+# functions; reproduce a finding with build-fuzz/<target> for file:line), and most of what is left is
+# GDAL's and PROJ's libraries (about 150 MB unpacked since the DSM, plan-file and report targets).
 #
 # Usage: scripts/make-fuzz-bundle.sh [DIR=dist/reconplan-fuzz]
 set -euo pipefail
@@ -35,7 +39,7 @@ is_glibc() {
   return 1
 }
 for t in "${targets[@]}"; do
-  cp "build-fuzz/$t" "$dest/bin/"
+  strip --strip-debug -o "$dest/bin/$t" "build-fuzz/$t"
   while read -r lib; do
     is_glibc "$lib" || cp -L -n "$lib" "$dest/lib/"
   done < <(ldd "build-fuzz/$t" | awk '/=> \// {print $3}')
@@ -60,8 +64,9 @@ glibc=$(for t in "${targets[@]}"; do objdump -T "$dest/bin/$t"; done | grep -o '
 echo "${glibc#GLIBC_}" > "$dest/GLIBC_REQUIRED"
 
 size_mb=$(du -sm "$dest" | cut -f1)
-[ "$size_mb" -le "$max_mb" ] || { echo "make-fuzz-bundle: $dest is $size_mb MB, over $max_mb MB" >&2; exit 1; }
-tar -C "$(dirname "$dest")" -cJf "$dest.tar.xz" "$(basename "$dest")"
+tar -C "$(dirname "$dest")" -cf - "$(basename "$dest")" | xz -T0 -6 >"$dest.tar.xz"
+packed_mb=$(( $(stat -c %s "$dest.tar.xz") / 1000000 ))
+[ "$packed_mb" -le "$max_mb" ] || { echo "make-fuzz-bundle: $dest.tar.xz is $packed_mb MB, over $max_mb MB" >&2; exit 1; }
 echo "fuzz bundle: $dest ($size_mb MB; $(du -sh "$dest.tar.xz" | cut -f1) as $dest.tar.xz)"
 echo "  libraries: $(ls "$dest/lib" | tr '\n' ' ')"
 echo "  needs glibc ${glibc#GLIBC_} or newer on the target; run: $(basename "$dest")/run-fuzz.sh SECONDS JOBS"
