@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "reconplan/benchmark/sweep_run.h"
+#include "reconplan/util/error.h"
 
 namespace reconplan {
 namespace {
@@ -82,6 +83,66 @@ TEST(Sweep, TinySceneProducesTheExpectedRows) {
   const auto plots = write_sweep_plots(plan, rows, out);
   ASSERT_EQ(plots.size(), 3u);
   for (const auto& p : plots) EXPECT_GT(std::filesystem::file_size(p), 200u) << p;
+}
+
+// A summary.json that is not what reconplan writes (edited, foreign, damaged) fails its run with a
+// warning; the CSV and the plots never meet a member of another type (they threw json type errors,
+// an "internal error" at the end of a whole sweep).
+TEST(Sweep, SummariesWithMembersOfOtherTypesFailTheirRun) {
+  const auto out = std::filesystem::temp_directory_path() / "reconplan_sweep_summaries_test";
+  std::filesystem::remove_all(out);
+  const auto collect = [&](const std::string& name, const std::string& text) {
+    std::filesystem::create_directories(out / name);
+    std::ofstream(out / name / "summary.json") << text;
+    SweepRunSpec run;
+    run.name = name;
+    return collect_sweep_row(run, out, 0, 1.0);
+  };
+  const SweepRow good = collect("good", R"({"results": {
+      "initial_views": {"views": 4, "figures": {"objective": 9.5}},
+      "optimize": {"views": 3, "figures": {"objective": 2.5, "fraction_h_ge_hmax": 0.75, "num_unseen": 2}}},
+    "stages": {"optimize": 1.5, "tour": 0.25}})");
+  EXPECT_EQ(good.exit_code, 0);
+  ASSERT_TRUE(good.figures);
+  EXPECT_EQ(good.figures->views, 3u);
+  EXPECT_DOUBLE_EQ(good.figures->objective, 2.5);
+  EXPECT_DOUBLE_EQ(good.figures->fraction_h_ge_hmax, 0.75);
+  EXPECT_EQ(good.figures->num_unseen, 2u);
+  EXPECT_DOUBLE_EQ(good.figures->initial_objective, 9.5);
+  EXPECT_DOUBLE_EQ(good.figures->stage_seconds.at("optimize"), 1.5);
+  EXPECT_EQ(good.figures->stage_seconds.count("trajectory"), 0u);
+
+  for (const char* bad : {R"([1, 2])", R"({"results": 3})", R"({"results": {"optimize": []}})",
+                          R"({"results": {"optimize": {"figures": {"objective": "low"}}}})",
+                          R"({"results": {"optimize": {"views": -3, "figures": {}}}})",
+                          R"({"results": {"optimize": {"figures": {"num_unseen": 1.5}}}})",
+                          R"({"results": {"initial_views": {"figures": 7}}})",
+                          R"({"results": {"optimize": {"figures": {}}}, "stages": {"optimize": "fast"}})"}) {
+    const SweepRow row = collect("bad", bad);
+    EXPECT_EQ(row.exit_code, -1) << bad;
+    EXPECT_FALSE(row.figures) << bad;
+  }
+  try {
+    sweep_figures(nlohmann::json::parse(R"({"results": {"optimize": {"figures": {"objective": "low"}}}})"), "s.json");
+    ADD_FAILURE() << "a string objective was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'s.json': results.optimize.figures.objective: expected a finite number"),
+              std::string::npos)
+        << e.what();
+  }
+  // A summary without figures (a run stopped before the views) is no error: its row has none.
+  EXPECT_FALSE(sweep_figures(nlohmann::json::parse(R"({"results": {"proxy": {}}})"), "s.json"));
+
+  SweepPlan plan;
+  const std::vector<SweepRow> rows = {good, collect("bad", R"({"results": 3})")};
+  const auto table = parse_csv(sweep_csv(plan, rows));
+  ASSERT_EQ(table.size(), 3u);
+  ASSERT_EQ(table[0][3], "objective");
+  EXPECT_EQ(table[1][2], "ok");
+  EXPECT_EQ(table[1][3], "2.5");
+  EXPECT_EQ(table[2][2], "failed(-1)");
+  EXPECT_EQ(table[2][3], "");
+  EXPECT_EQ(write_sweep_plots(plan, rows, out).size(), 3u);  // from the good row alone
 }
 
 }  // namespace

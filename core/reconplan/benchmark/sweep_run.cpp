@@ -1,6 +1,7 @@
 #include "reconplan/benchmark/sweep_run.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -16,22 +17,41 @@
 namespace reconplan {
 namespace {
 
-/// The figures of the last stage that evaluated the views: optimize, else the initial network.
-const nlohmann::json* final_figures(const nlohmann::json& summary) {
-  if (!summary.is_object() || !summary.contains("results")) return nullptr;
-  const auto& results = summary["results"];
-  for (const char* stage : {"optimize", "initial_views"}) {
-    if (results.contains(stage) && results[stage].contains("figures")) return &results[stage]["figures"];
-  }
-  return nullptr;
+std::string member_path(const std::string& source, const std::string& where, const char* key) {
+  return "'" + source + "': " + (where.empty() ? std::string(key) : where + "." + key);
 }
 
-std::size_t final_views(const nlohmann::json& summary) {
-  const auto& results = summary["results"];
-  for (const char* stage : {"optimize", "initial_views"}) {
-    if (results.contains(stage) && results[stage].contains("views")) return results[stage]["views"].get<std::size_t>();
+/// object[key] if present; InputError if it is there but not a JSON object.
+const nlohmann::json* object_member(const nlohmann::json& object, const char* key, const std::string& source,
+                                    const std::string& where) {
+  const auto it = object.find(key);
+  if (it == object.end()) return nullptr;
+  if (!it->is_object()) {
+    throw InputError(member_path(source, where, key) + ": expected an object, found " + it->type_name());
   }
-  return 0;
+  return &*it;
+}
+
+double number_member(const nlohmann::json& object, const char* key, const std::string& source,
+                     const std::string& where) {
+  const auto it = object.find(key);
+  if (it == object.end()) return 0.0;
+  if (!it->is_number() || !std::isfinite(it->get<double>())) {
+    throw InputError(member_path(source, where, key) + ": expected a finite number, found " +
+                     (it->is_number() ? it->dump() : std::string(it->type_name())));
+  }
+  return it->get<double>();
+}
+
+std::uint64_t count_member(const nlohmann::json& object, const char* key, const std::string& source,
+                           const std::string& where) {
+  const auto it = object.find(key);
+  if (it == object.end()) return 0;
+  if (!it->is_number_unsigned()) {
+    throw InputError(member_path(source, where, key) + ": expected a count (a non-negative integer), found " +
+                     (it->is_number() ? it->dump() : std::string(it->type_name())));
+  }
+  return it->get<std::uint64_t>();
 }
 
 std::string csv_field(const std::string& s) {
@@ -49,6 +69,45 @@ const std::vector<std::string>& sweep_stage_names() {
   return names;
 }
 
+std::optional<SweepFigures> sweep_figures(const nlohmann::json& summary, const std::string& source) {
+  if (!summary.is_object()) {
+    throw InputError("'" + source + "': expected a JSON object (a reconplan summary), found " + summary.type_name());
+  }
+  const nlohmann::json* results = object_member(summary, "results", source, "");
+  if (results == nullptr) return std::nullopt;
+  const nlohmann::json* figures = nullptr;
+  std::string figures_at;
+  std::optional<std::uint64_t> views;
+  for (const char* stage : {"optimize", "initial_views"}) {
+    const nlohmann::json* results_of_stage = object_member(*results, stage, source, "results");
+    if (results_of_stage == nullptr) continue;
+    const std::string where = std::string("results.") + stage;
+    if (figures == nullptr) {
+      figures = object_member(*results_of_stage, "figures", source, where);
+      figures_at = where + ".figures";
+    }
+    if (!views && results_of_stage->contains("views")) views = count_member(*results_of_stage, "views", source, where);
+  }
+  if (figures == nullptr) return std::nullopt;
+  SweepFigures f;
+  f.objective = number_member(*figures, "objective", source, figures_at);
+  f.fraction_h_ge_hmax = number_member(*figures, "fraction_h_ge_hmax", source, figures_at);
+  f.fraction_unseen = number_member(*figures, "fraction_unseen", source, figures_at);
+  f.num_unseen = count_member(*figures, "num_unseen", source, figures_at);
+  f.views = static_cast<std::size_t>(views.value_or(0));
+  if (const nlohmann::json* initial = object_member(*results, "initial_views", source, "results")) {
+    if (const nlohmann::json* initial_figures = object_member(*initial, "figures", source, "results.initial_views")) {
+      f.initial_objective = number_member(*initial_figures, "objective", source, "results.initial_views.figures");
+    }
+  }
+  if (const nlohmann::json* stages = object_member(summary, "stages", source, "")) {
+    for (const std::string& stage : sweep_stage_names()) {
+      if (stages->contains(stage)) f.stage_seconds[stage] = number_member(*stages, stage.c_str(), source, "stages");
+    }
+  }
+  return f;
+}
+
 SweepRow collect_sweep_row(const SweepRunSpec& run, const std::filesystem::path& output_dir, int exit_code,
                            double wall_s) {
   SweepRow row;
@@ -60,6 +119,10 @@ SweepRow collect_sweep_row(const SweepRunSpec& run, const std::filesystem::path&
   try {
     std::ifstream in(path);
     row.summary = nlohmann::json::parse(in);
+    row.figures = sweep_figures(row.summary, path.string());
+  } catch (const InputError& e) {
+    spdlog::warn("sweep: {}: {}; the run counts as failed", run.name, e.what());
+    row.exit_code = -1;
   } catch (const std::exception& e) {
     spdlog::warn("sweep: {}: unreadable summary {}: {}", run.name, path.string(), e.what());
     row.exit_code = row.exit_code ? row.exit_code : -1;
@@ -117,22 +180,17 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows) 
     out << row.run.name;
     for (const std::string& v : row.run.axis_values) out << ',' << csv_field(v);
     out << ',' << row.run.seed << ',' << (row.exit_code == 0 ? "ok" : "failed(" + std::to_string(row.exit_code) + ")");
-    const nlohmann::json* f = row.exit_code == 0 ? final_figures(row.summary) : nullptr;
+    const SweepFigures* f = row.exit_code == 0 && row.figures ? &*row.figures : nullptr;
     if (f) {
-      const auto& results = row.summary["results"];
-      const double initial = results.contains("initial_views") && results["initial_views"].contains("figures")
-                                 ? results["initial_views"]["figures"].value("objective", 0.0)
-                                 : 0.0;
-      out << ',' << f->value("objective", 0.0) << ',' << f->value("fraction_h_ge_hmax", 0.0) << ','
-          << f->value("fraction_unseen", 0.0) << ',' << f->value("num_unseen", 0) << ',' << final_views(row.summary)
-          << ',' << initial;
+      out << ',' << f->objective << ',' << f->fraction_h_ge_hmax << ',' << f->fraction_unseen << ','
+          << f->num_unseen << ',' << f->views << ',' << f->initial_objective;
     } else {
       out << ",,,,,,";
     }
     out << ',' << row.wall_s << ',' << row.peak_memory_mb;
     for (const std::string& stage : sweep_stage_names()) {
       out << ',';
-      if (f && row.summary.contains("stages") && row.summary["stages"].contains(stage)) out << row.summary["stages"][stage].get<double>();
+      if (f && f->stage_seconds.count(stage)) out << f->stage_seconds.at(stage);
     }
     out << '\n';
   }
@@ -156,18 +214,18 @@ std::vector<std::filesystem::path> write_sweep_plots(const SweepPlan& plan, cons
   struct Point { double objective = 0, fraction = 0, seconds = 0; int n = 0; };
   std::map<std::string, std::map<double, Point>> series;
   for (const SweepRow& row : rows) {
-    const nlohmann::json* f = row.exit_code == 0 ? final_figures(row.summary) : nullptr;
+    const SweepFigures* f = row.exit_code == 0 && row.figures ? &*row.figures : nullptr;
     if (!f) continue;
     std::string name;
     for (std::size_t a = 0; a < plan.axes.size(); ++a) {
       if (is_series_axis[a]) name += (name.empty() ? "" : " ") + row.run.axis_values[a];
     }
     if (name.empty()) name = "runs";
-    Point& p = series[name][static_cast<double>(final_views(row.summary))];
-    const nlohmann::json stages = row.summary.value("stages", nlohmann::json::object());
-    p.objective += f->value("objective", 0.0);
-    p.fraction += f->value("fraction_h_ge_hmax", 0.0);
-    p.seconds += stages.contains("optimize") ? stages["optimize"].get<double>() : 0.0;
+    Point& p = series[name][static_cast<double>(f->views)];
+    const auto optimize_s = f->stage_seconds.find("optimize");
+    p.objective += f->objective;
+    p.fraction += f->fraction_h_ge_hmax;
+    p.seconds += optimize_s != f->stage_seconds.end() ? optimize_s->second : 0.0;
     ++p.n;
   }
   if (series.empty()) return {};
