@@ -327,6 +327,39 @@ TEST(Trajectory, JsonRoundTrip) {
   EXPECT_THROW(trajectory_from_json(nlohmann::json::object()), InputError);
 }
 
+// Found by fuzz_report (2026-12-24): a count or index written as a float (3.3e95) was converted by
+// nlohmann's get<unsigned>() (undefined behaviour, UBSan); negative ones wrapped into huge counts.
+TEST(Trajectory, JsonCountsAndIndicesMustBeIntegersInRange) {
+  const auto airspace = WallAirspace::standard();
+  std::vector<ViewPose> views = views_around_wall();
+  views.resize(4);
+  const Vec3d home(3, 3, 1);
+  const nlohmann::json good =
+      trajectory_to_json(plan_trajectory(views, straight_tour(views, home, &airspace), &airspace, home, {}, {}));
+  ASSERT_NO_THROW(trajectory_from_json(good));
+  const auto expect_rejected = [&](const char* pointer, const nlohmann::json& value, const std::string& names) {
+    nlohmann::json bad = good;
+    bad[nlohmann::json::json_pointer(pointer)] = value;
+    try {
+      trajectory_from_json(bad);
+      ADD_FAILURE() << pointer << " = " << value.dump() << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(names), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("expected an integer"), std::string::npos) << e.what();
+    }
+  };
+  expect_rejected("/flights/0/views/0", 3.33333e95, "flight 0 view");
+  expect_rejected("/flights/0/views/0", -1, "flight 0 view");
+  expect_rejected("/images", 1e300, "'images'");
+  expect_rejected("/flights/0/images", -5, "'images'");
+  expect_rejected("/flights/0/routed_legs", 2.5, "'routed_legs'");
+  expect_rejected("/flights/0/waypoints/0/view", 1e40, "waypoint 'view'");
+  expect_rejected("/flights/0/samples/0/6", -9.9e99, "sample view");
+  nlohmann::json not_a_list = good;
+  not_a_list["flights"][0]["views"] = "0 1 2";
+  EXPECT_THROW(trajectory_from_json(not_a_list), InputError);
+}
+
 TEST(LegRouter, RoutesAroundTheWallSafely) {
   const auto airspace = WallAirspace::standard();
   const LegRouter router(airspace, 2.0);

@@ -16,6 +16,7 @@
 #include "reconplan/mission/proj_support.h"
 #include "reconplan/mission/vertical_datum.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/json_integer.h"
 
 namespace reconplan {
 
@@ -179,7 +180,7 @@ std::unique_ptr<GeodeticFrame> frame_from_json(const nlohmann::json& j, const st
     if (kind == "crs") {
       proxy::Georeference g;
       g.crs_name = j.at("crs").at("definition").get<std::string>();
-      g.epsg = j.at("crs").value("epsg", 0);
+      g.epsg = json_integer_or<int>(j.at("crs"), "epsg", 0, source + ": crs");
       const auto& o = j.at("origin").at("crs");
       g.origin = Vec3d(o.at(0).get<double>(), o.at(1).get<double>(), o.at(2).get<double>());
       return make_crs_frame(g, datum);

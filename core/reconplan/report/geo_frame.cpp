@@ -6,6 +6,7 @@
 
 #include "reconplan/mission/geodetic.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/json_integer.h"
 
 namespace reconplan::report {
 namespace {
@@ -71,7 +72,7 @@ class CrsFrame final : public GeoFrame {
 };
 
 std::unique_ptr<GeoFrame> crs_frame(const nlohmann::json& georeference) {
-  const int epsg = georeference.value("epsg", 0);
+  const int epsg = json_integer_or<int>(georeference, "epsg", 0, "summary.json: georeference");
   const std::string wkt = georeference.value("wkt", std::string());
   OGRSpatialReference crs;
   std::string name;

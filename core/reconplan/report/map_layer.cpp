@@ -10,6 +10,7 @@
 
 #include "reconplan/proxy/geofence.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/json_integer.h"
 
 namespace reconplan::report {
 namespace {
@@ -45,7 +46,7 @@ nlohmann::json polygons_json(const std::vector<proxy::Geofence::Polygon>& polygo
 
 proxy::Georeference georeference_of(const nlohmann::json& j) {
   proxy::Georeference g;
-  g.epsg = j.value("epsg", 0);
+  g.epsg = json_integer_or<int>(j, "epsg", 0, "georeference");
   g.wkt = j.value("wkt", std::string());
   g.crs_name = j.value("crs_name", std::string());
   if (j.contains("origin") && j["origin"].is_array() && j["origin"].size() == 3) {

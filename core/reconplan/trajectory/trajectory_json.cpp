@@ -3,6 +3,7 @@
 
 #include "reconplan/trajectory/trajectory.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/json_integer.h"
 
 namespace reconplan {
 namespace {
@@ -28,6 +29,12 @@ nlohmann::json vec_json(const Vec3d& v) { return nlohmann::json::array({v.x(), v
 const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key)) throw InputError("trajectory.json: " + where + ": missing key '" + key + "'");
   return j.at(key);
+}
+
+/// A count or index member (json_integer: a float such as 3.3e95 is no integer of any type).
+template <typename Int>
+Int integer_member(const nlohmann::json& j, const char* key, const std::string& where) {
+  return json_integer<Int>(member(j, key, where), "trajectory.json: " + where + " '" + key + "'");
 }
 
 /// A position of the plan: [x, y, z] in local metres. As in the other readers (view_io.cpp,
@@ -102,27 +109,29 @@ Trajectory trajectory_from_json(const nlohmann::json& j) {
     t.home_ground_z = j.value("home_ground_z", t.home.z());
     t.distance_m = member(j, "distance_m", "top level").get<double>();
     t.duration_s = member(j, "duration_s", "top level").get<double>();
-    t.images = member(j, "images", "top level").get<std::size_t>();
+    t.images = integer_member<std::size_t>(j, "images", "top level");
     t.details = j.value("details", nlohmann::json::object());
     const auto& flights = member(j, "flights", "top level");
     for (std::size_t fi = 0; fi < flights.size(); ++fi) {
       const std::string where = "flight " + std::to_string(fi);
       const auto& jf = flights[fi];
       Flight f;
-      f.views = member(jf, "views", where).get<std::vector<std::uint32_t>>();
+      const auto& views = member(jf, "views", where);
+      if (!views.is_array()) throw InputError("trajectory.json: " + where + ": 'views' must be an array of view indices");
+      for (const auto& v : views) f.views.push_back(json_integer<std::uint32_t>(v, "trajectory.json: " + where + " view"));
       f.distance_m = member(jf, "distance_m", where).get<double>();
       f.duration_s = member(jf, "duration_s", where).get<double>();
-      f.images = member(jf, "images", where).get<std::size_t>();
-      f.routed_legs = jf.value("routed_legs", std::size_t{0});
-      f.spline_rerouted_legs = jf.value("spline_rerouted_legs", std::size_t{0});
-      f.polyline_legs = jf.value("polyline_legs", std::size_t{0});
+      f.images = integer_member<std::size_t>(jf, "images", where);
+      f.routed_legs = json_integer_or<std::size_t>(jf, "routed_legs", 0, "trajectory.json: " + where);
+      f.spline_rerouted_legs = json_integer_or<std::size_t>(jf, "spline_rerouted_legs", 0, "trajectory.json: " + where);
+      f.polyline_legs = json_integer_or<std::size_t>(jf, "polyline_legs", 0, "trajectory.json: " + where);
       for (const auto& jw : member(jf, "waypoints", where)) {
         Waypoint w;
         w.kind = kind_from_name(member(jw, "kind", where + " waypoint").get<std::string>());
         w.position = vec_from(member(jw, "position", where + " waypoint"), where + " waypoint position");
         w.yaw_deg = member(jw, "yaw_deg", where + " waypoint").get<double>();
         w.pitch_deg = member(jw, "pitch_deg", where + " waypoint").get<double>();
-        w.view = member(jw, "view", where + " waypoint").get<std::int64_t>();
+        w.view = integer_member<std::int64_t>(jw, "view", where + " waypoint");
         // Older files have no holds: write_missions gives such views the worst-case hold.
         w.hold_s = jw.value("hold_s", 0.0);
         w.turn_s = jw.value("turn_s", 0.0);
@@ -136,7 +145,7 @@ Trajectory trajectory_from_json(const nlohmann::json& j) {
         s.yaw_deg = row[3].get<double>();
         s.pitch_deg = row[4].get<double>();
         s.distance_m = row[5].get<double>();
-        s.view = row[6].get<std::int64_t>();
+        s.view = json_integer<std::int64_t>(row[6], "trajectory.json: " + where + " sample view");
         f.samples.push_back(s);
       }
       t.flights.push_back(std::move(f));
