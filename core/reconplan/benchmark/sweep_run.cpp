@@ -12,6 +12,7 @@
 #include "reconplan/benchmark/child_process.h"
 #include "reconplan/plot/svg_line_plot.h"
 #include "reconplan/util/error.h"
+#include "reconplan/util/json_integer.h"
 #include "reconplan/util/progress.h"
 
 namespace reconplan {
@@ -43,16 +44,6 @@ double number_member(const nlohmann::json& object, const char* key, const std::s
   return it->get<double>();
 }
 
-std::uint64_t count_member(const nlohmann::json& object, const char* key, const std::string& source,
-                           const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end()) return 0;
-  if (!it->is_number_unsigned()) {
-    throw InputError(member_path(source, where, key) + ": expected a count (a non-negative integer), found " +
-                     (it->is_number() ? it->dump() : std::string(it->type_name())));
-  }
-  return it->get<std::uint64_t>();
-}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -86,14 +77,14 @@ std::optional<SweepFigures> sweep_figures(const nlohmann::json& summary, const s
       figures = object_member(*results_of_stage, "figures", source, where);
       figures_at = where + ".figures";
     }
-    if (!views && results_of_stage->contains("views")) views = count_member(*results_of_stage, "views", source, where);
+    if (!views && results_of_stage->contains("views")) views = json_integer_or<std::uint64_t>(*results_of_stage, "views", 0, "'" + source + "': " + where);
   }
   if (figures == nullptr) return std::nullopt;
   SweepFigures f;
   f.objective = number_member(*figures, "objective", source, figures_at);
   f.fraction_h_ge_hmax = number_member(*figures, "fraction_h_ge_hmax", source, figures_at);
   f.fraction_unseen = number_member(*figures, "fraction_unseen", source, figures_at);
-  f.num_unseen = count_member(*figures, "num_unseen", source, figures_at);
+  f.num_unseen = json_integer_or<std::uint64_t>(*figures, "num_unseen", 0, "'" + source + "': " + figures_at);
   f.views = static_cast<std::size_t>(views.value_or(0));
   if (const nlohmann::json* initial = object_member(*results, "initial_views", source, "results")) {
     if (const nlohmann::json* initial_figures = object_member(*initial, "figures", source, "results.initial_views")) {
