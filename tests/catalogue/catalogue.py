@@ -101,6 +101,8 @@ config("flights_home_text", "flights:\n  home: somewhere\n", "home")
 config("mission_format_unknown", "mission:\n  formats: [qgc, dxf]\n", "dxf")
 config("mission_flavour_unknown", "mission:\n  flavour: inav\n", "flavour")
 config("mission_origin_lat", "mission:\n  geodetic_origin: {lat: 123, lon: 8, h: 400}\n", "lat")
+config("mission_origin_height_in_space", "mission:\n  geodetic_origin: {lat: 47, lon: 8, h: 4.2e62}\n",
+       "parameter 'h'")
 config("trajectory_spacing_zero", "trajectory:\n  sample_spacing_m: 0\n", "sample_spacing_m")
 for c in CASES:
     if c["name"] == "config.proxy_path_directory":
@@ -526,6 +528,8 @@ for name, lat, datum, expect in [("georeference_control", "47.37", "auto", ""),
 trajectory("gimbal_range_empty", T + ', "details": {"gimbal": {"min_pitch_deg": -90, "max_pitch_deg": -90}}}',
            "trajectory.json: a value the plan cannot have written")
 trajectory("old_origin_lat_95", T + ', "geodetic_origin": {"lat": 95, "lon": 8}}', "trajectory.json: a value")
+trajectory("old_origin_h_4e62", T + ', "geodetic_origin": {"lat": 47, "lon": 8, "h": 4.2e62}}',
+           "trajectory.json: a value")
 case("trajectory", "plan_dir_is_file", ["export", "{d}/f"], 2, "f", {"f": "x"})
 case("trajectory", "trajectory_is_directory", ["export", "{d}/plan"], 2, "trajectory.json",
      {"plan/views.csv": GOOD_VIEWS}, mkdirs=("plan/trajectory.json",))
@@ -544,6 +548,9 @@ report("georeference_epsg_text", '{"results": {"proxy": {"georeference": {"known
 report("origin_lat_text", '{"config": {"mission": {"geodetic_origin": {"lat": "north"}}}}', "summary.json")
 report("origin_lat_95", '{"config": {"mission": {"geodetic_origin": {"lat": 95, "lon": 8}}}}',
        "a value the plan cannot have written")
+# fuzz_report's out-of-memory finding: a height that left the map layer's graticule without extent.
+report("origin_height_4e62", '{"config": {"mission": {"geodetic_origin": {"lat": 23.37, "lon": 4.58, "h": 4.2e62}}}}',
+       "geodetic_origin.h")
 case("report", "no_summary", ["report", "{d}/plan"], 2, "summary.json", {"plan/views.csv": GOOD_VIEWS})
 
 # --- plugins ------------------------------------------------------------------------------------

@@ -109,6 +109,18 @@ TEST(PlanMissions, OptionsFromConfig) {
   EXPECT_THROW(PlanMissionOptions::from_config(parse_yaml_string("mission:\n  geodetic_origin: {lat: 100, lon: 0}\n", "b.yaml")),
                ConfigError);
   EXPECT_THROW(PlanMissionOptions::from_config(parse_yaml_string("mission:\n  flavor: px4\n", "b.yaml")), ConfigError);
+  // An origin height no survey has (a fuzzed plan had 4e62 m) is refused where it is written.
+  try {
+    PlanMissionOptions::from_config(
+        parse_yaml_string("mission:\n  geodetic_origin:\n    lat: 47\n    lon: 8\n    h: 4.2e62\n", "h.yaml"));
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("h.yaml:5"), std::string::npos) << what;
+    EXPECT_NE(what.find("[-12000, "), std::string::npos) << what;  // the allowed range
+  }
+  EXPECT_THROW((GeodeticOrigin{47, 8, -12'001}.check()), ConfigError);
+  EXPECT_NO_THROW((GeodeticOrigin{47, 8, -400}.check()));  // the Dead Sea shore
 }
 
 TEST(PlanMissions, BadInputGetsAClearError) {

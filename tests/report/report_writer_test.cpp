@@ -141,6 +141,44 @@ TEST(MapLayer, GridLinesLieOnTheirLatitudeOrLongitude) {
   EXPECT_FALSE(map.contains("tile_url"));  // no tiles unless configured
 }
 
+TEST(MapLayer, AreaWithoutExtentInLonLatGetsNoGraticuleInsteadOfEndlessLines) {
+  // A point-sized area: its lon/lat span is 0 and there is no grid step to draw (the loop that
+  // stepped by it never ended until the memory was gone; found by fuzz_report).
+  nlohmann::json s = nlohmann::json::object();
+  s["config"]["mission"]["geodetic_origin"] = {{"lat", 47.3769}, {"lon", 8.5417}, {"h", 408.0}};
+  const auto frame = geo_frame_of_summary(s);
+  ASSERT_TRUE(frame);
+  const nlohmann::json point = map_layer_json(*frame, Vec2d(5, 5), Vec2d(5, 5), 0.0, {});
+  EXPECT_TRUE(point["graticule"].empty());
+  EXPECT_NEAR(point["lon_lat_bounds"][1].get<double>(), 47.3769, 1e-3);
+  // A millimetre-sized one: a step far below the spacing of doubles at 8.5° still gives a bounded
+  // number of lines.
+  const nlohmann::json tiny = map_layer_json(*frame, Vec2d(0, 0), Vec2d(1e-3, 1e-3), 0.0, {});
+  EXPECT_LE(tiny["graticule"].size(), 32u);
+}
+
+TEST(MapLayer, SummaryWithAnOriginBeyondSpaceIsAnInputErrorNamingIt) {
+  // fuzz_report's finding (tests/fuzz/README.md): a summary.json whose mission.geodetic_origin.h
+  // is 4.2e62 m made the report allocate until it was killed.
+  const auto dir = std::filesystem::temp_directory_path() / "reconplan_report_origin_height";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  nlohmann::json summary = {{"status", "complete"}, {"results", {{"engine", {{"max_distance_m", 40.0}}}}}};
+  summary["config"]["mission"]["geodetic_origin"] = {{"lat", 23.37}, {"lon", 4.58}, {"h", 4.1777e62}};
+  std::ofstream(dir / "summary.json") << summary.dump();
+  const std::vector<ViewPose> views = {ViewPose{Vec3d(0, 0, 30), 0, -90}, ViewPose{Vec3d(20, 0, 30), 0, -90}};
+  write_views(dir / "views.json", views);
+  try {
+    write_plan_report(dir);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("summary.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("geodetic_origin.h"), std::string::npos) << what;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 std::string file_text(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream s;

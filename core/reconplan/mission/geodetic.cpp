@@ -27,7 +27,10 @@ void GeodeticOrigin::check() const {
   if (!std::isfinite(longitude_deg) || longitude_deg < -180.0 || longitude_deg > 180.0) {
     throw ConfigError("mission.geodetic_origin.lon must be in [-180, 180] degrees, got " + std::to_string(longitude_deg));
   }
-  if (!std::isfinite(height_m)) throw ConfigError("mission.geodetic_origin.h must be finite");
+  if (!std::isfinite(height_m) || height_m < kMinHeightM || height_m > kMaxHeightM) {
+    throw ConfigError(fmt::format("mission.geodetic_origin.h must be in [{:.0f}, {:.0f}] m, got {}", kMinHeightM,
+                                  kMaxHeightM, height_m));
+  }
 }
 
 struct EnuConverter::Impl {

@@ -29,8 +29,14 @@ struct GeodeticOrigin {
   double longitude_deg = 0.0;
   double height_m = 0.0;  ///< height of local z = 0: ellipsoidal, or in mission.vertical_datum when set
 
+  /// The heights a survey's origin can have: from below the deepest ocean floor (the geoid lies
+  /// up to 106 m under the ellipsoid) to the edge of space. Beyond them a metre of the plan is
+  /// no longer a metre on the map (and the report's graticule had no extent to draw).
+  static constexpr double kMinHeightM = -12'000.0;
+  static constexpr double kMaxHeightM = 100'000.0;
+
   /// Throws ConfigError naming the bad field (latitude outside [-90, 90], longitude outside
-  /// [-180, 180], non-finite values).
+  /// [-180, 180], height outside [kMinHeightM, kMaxHeightM], non-finite values).
   void check() const;
 };
 

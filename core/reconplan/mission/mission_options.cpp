@@ -107,7 +107,7 @@ MissionOptions MissionOptions::from_config(const ConfigNode& section) {
       ParameterSchema os;
       os.required("lat", ParamType::Real).range(-90, 90).with_unit("deg").describe("latitude of ENU (0,0,0)");
       os.required("lon", ParamType::Real).range(-180, 180).with_unit("deg").describe("longitude of ENU (0,0,0)");
-      os.real("h", 0.0).with_unit("m").describe("height of local z = 0: ellipsoidal, or in mission.vertical_datum when set");
+      os.real("h", 0.0).range(GeodeticOrigin::kMinHeightM, GeodeticOrigin::kMaxHeightM).with_unit("m").describe("height of local z = 0: ellipsoidal, or in mission.vertical_datum when set");
       const ParameterSet op = bind_parameters(os, *origin, "mission.geodetic_origin");
       o.geodetic_origin = GeodeticOrigin{op.get_real("lat"), op.get_real("lon"), op.get_real("h")};
     }

@@ -28,7 +28,7 @@ std::vector<ConfigSectionDoc> core_config_sections() {
       {"mission", "the mission files written", MissionOptions::schema(),
        "`formats`: `all` (the default) or a list of `views_csv`, `views_json`, `trajectory_csv`, "
        "`trajectory_json`, `qgc`, `kml`, `geojson`, `litchi`, `colmap`. `geodetic_origin`: `{lat, lon, h}` "
-       "(degrees, metres), the place of local (0, 0, 0) for an input without CRS."},
+       "(degrees, metres; h within [-12,000, 100,000] m), the place of local (0, 0, 0) for an input without CRS."},
   };
 }
 

@@ -15,8 +15,10 @@
 namespace reconplan::report {
 namespace {
 
-/// A "nice" grid step (1, 2 or 5 times a power of ten) giving about `lines` lines over `span`.
+/// A "nice" grid step (1, 2 or 5 times a power of ten) giving about `lines` lines over `span`;
+/// 0 when the span is not a positive finite number (an area with no extent in lon/lat).
 double nice_step(double span, int lines) {
+  if (!(span > 0) || !std::isfinite(span)) return 0.0;
   const double raw = span / lines;
   const double power = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 5.0, 10.0}) {
@@ -77,12 +79,17 @@ nlohmann::json map_layer_json(const GeoFrame& frame, const Vec2d& area_lo, const
   map["lon_lat_bounds"] = {lon_lat_lo.x(), lon_lat_lo.y(), lon_lat_hi.x(), lon_lat_hi.y()};
 
   // Grid lines: constant latitude (traced along longitude) and constant longitude.
+  // The lines are counted, not stepped to the end: a step below the spacing of doubles at these
+  // values would never get there (a fuzzed plan did, with a geodetic origin 4e62 m up).
   const double step = nice_step(std::max(lon_lat_hi.x() - lon_lat_lo.x(), lon_lat_hi.y() - lon_lat_lo.y()), 5);
   nlohmann::json lines = nlohmann::json::array();
   constexpr int kTrace = 16;
-  for (int axis = 0; axis < 2; ++axis) {  // 0: meridians (constant lon), 1: parallels (constant lat)
+  constexpr int kMaxLinesPerAxis = 16;  // a nice step for 5 lines gives at most 11
+  for (int axis = 0; axis < 2 && step > 0; ++axis) {  // 0: meridians (constant lon), 1: parallels (constant lat)
     const double first = std::ceil(lon_lat_lo[axis] / step) * step;
-    for (double value = first; value <= lon_lat_hi[axis] + 1e-12; value += step) {
+    const double count = std::floor((lon_lat_hi[axis] + 1e-12 - first) / step) + 1;
+    for (int line = 0; line < std::min(count, double{kMaxLinesPerAxis}); ++line) {
+      const double value = first + line * step;
       nlohmann::json xy = nlohmann::json::array();
       for (int k = 0; k <= kTrace; ++k) {
         const int other = 1 - axis;
