@@ -79,6 +79,10 @@ python3 tests/fuzz/make_seeds.py . "$out/corpus"
 # libFuzzer's -timeout is wall time: an input still running after it is reported as a hang. Real
 # inputs take milliseconds; the margin keeps a loaded machine from reporting false hangs.
 timeout_s="${FUZZ_TIMEOUT_S:-60}"
+# As run-fuzz.sh: every sanitizer report aborts (libFuzzer records the input); an allocation that
+# cannot be had returns null, as malloc does outside ASan (C++ new still reports it).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:allocator_may_return_null=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # The targets run side by side, $jobs at a time (one process each), each for $seconds s.
 fuzz_one() {
   local t=$1

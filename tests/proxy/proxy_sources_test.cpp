@@ -106,6 +106,12 @@ TEST(DsmProxy, RejectsRastersAboveThePixelLimitBeforeReadingThem) {
   const std::int64_t pixels = static_cast<std::int64_t>(whole.width) * whole.height;
   EXPECT_EQ(read_dsm(dir.file("dsm.tif"), pixels).values.size(), static_cast<std::size_t>(pixels));
   expect_input_error([&] { read_dsm(dir.file("dsm.tif"), pixels - 1); }, "max_cells");
+  // fuzz_dsm's input from CI: 152 bytes that GDAL opens as a CTable2 grid of 151,587,081 ×
+  // 825,241,648 cells (reserving a 6.5 GB line buffer it never fills); refused by its size.
+  const std::string ctable = "CTABLE V2vsitar/\x02" "50000.0 5000001.0 0\n500000.5 0050001. 2\n0500000.0 5000\t/dev" +
+                             std::string(23, '\t') + "I" + std::string(32, '\t') + "0001.0 -50.=000.5(4\n";
+  ASSERT_EQ(ctable.size(), 152u);
+  expect_input_error([&] { read_dsm(dir.write("grid.tif", ctable)); }, "max_cells");
 }
 
 /// A nadir-like cloud: 0.1 m grid over 20 × 20 m, a 6 × 6 × 5 m box in the middle, one outlier.
