@@ -37,6 +37,14 @@ inline const char* const kEightViewsCsv =
     "id,x,y,z,yaw_deg,pitch_deg\n0,-20,-20,25,0,-90\n1,0,-20,25,0,-90\n2,20,-20,25,0,-90\n3,-20,0,25,0,-90\n"
     "4,0,0,25,0,-90\n5,20,0,25,0,-90\n6,-20,20,25,0,-90\n7,0,20,25,0,-90\n";
 
+/// A plan directory for this process (scratch_dir) with kEightViewsCsv as its views.csv, written
+/// once: the targets that read a plan back fuzz the files beside it.
+inline std::filesystem::path plan_dir_with_eight_views(const std::string& name) {
+  const std::filesystem::path dir = scratch_dir(name);
+  write_file(dir / "views.csv", kEightViewsCsv);
+  return dir;
+}
+
 inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t size, const std::string& extension) {
   const std::filesystem::path dir = std::filesystem::exists("/dev/shm") ? "/dev/shm" : "/tmp";
   const std::filesystem::path path = dir / ("reconplan-fuzz-" + std::to_string(::getpid()) + extension);

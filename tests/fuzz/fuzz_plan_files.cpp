@@ -21,11 +21,7 @@ const char* const kEmptyTrajectory =
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using reconplan::fuzz::write_file;
   if (size < 1) return 0;
-  static const std::filesystem::path dir = [] {
-    const auto d = reconplan::fuzz::scratch_dir("plan");
-    write_file(d / "views.csv", reconplan::fuzz::kEightViewsCsv);
-    return d;
-  }();
+  static const std::filesystem::path dir = reconplan::fuzz::plan_dir_with_eight_views("plan");
   const char* body = reinterpret_cast<const char*>(data + 1);
   if (data[0] % 2) {
     write_file(dir / "trajectory.json", kEmptyTrajectory);

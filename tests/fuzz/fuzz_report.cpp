@@ -26,11 +26,7 @@ const char* const kTrajectory =
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using reconplan::fuzz::write_file;
   if (size < 1) return 0;
-  static const std::filesystem::path dir = [] {
-    const auto d = reconplan::fuzz::scratch_dir("report");
-    write_file(d / "views.csv", reconplan::fuzz::kEightViewsCsv);
-    return d;
-  }();
+  static const std::filesystem::path dir = reconplan::fuzz::plan_dir_with_eight_views("report");
   const char* body = reinterpret_cast<const char*>(data + 1);
   write_file(dir / "summary.json", data[0] % 2 ? kSummary : std::string(body, size - 1));
   write_file(dir / "trajectory.json", data[0] % 2 ? std::string(body, size - 1) : kTrajectory);
