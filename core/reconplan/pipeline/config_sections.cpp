@@ -1,6 +1,9 @@
 #include "reconplan/pipeline/config_sections.h"
 
+#include <fmt/format.h>
+
 #include "reconplan/engine/engine_config.h"
+#include "reconplan/mission/geodetic.h"
 #include "reconplan/mission/mission_options.h"
 #include "reconplan/pipeline/camera_section.h"
 #include "reconplan/pipeline/plan_config.h"
@@ -26,9 +29,11 @@ std::vector<ConfigSectionDoc> core_config_sections() {
       {"flights", "the split into battery-limited flights", FlightOptions::schema(),
        "`home`: `auto` (the default) or `[x, y, z]` in ENU metres."},
       {"mission", "the mission files written", MissionOptions::schema(),
-       "`formats`: `all` (the default) or a list of `views_csv`, `views_json`, `trajectory_csv`, "
-       "`trajectory_json`, `qgc`, `kml`, `geojson`, `litchi`, `colmap`. `geodetic_origin`: `{lat, lon, h}` "
-       "(degrees, metres; h within [-12,000, 100,000] m), the place of local (0, 0, 0) for an input without CRS."},
+       fmt::format(
+           "`formats`: `all` (the default) or a list of `views_csv`, `views_json`, `trajectory_csv`, "
+           "`trajectory_json`, `qgc`, `kml`, `geojson`, `litchi`, `colmap`. `geodetic_origin`: `{{lat, lon, h}}` "
+           "(degrees, metres; h within [{:.0f}, {:.0f}] m), the place of local (0, 0, 0) for an input without CRS.",
+           GeodeticOrigin::kMinHeightM, GeodeticOrigin::kMaxHeightM)},
   };
 }
 
